@@ -1,0 +1,69 @@
+// van der Waals (Hamaker) cohesion between spheres and between a sphere and a wall.
+//
+// Plain C++ (C++11, as LIGGGHTS is compiled so), header-only: the LIGGGHTS cohesion model (liggghts-plugins/) and the unit
+// tests include this same file, so the DEM and the tests cannot disagree on the formula.
+//
+// SPEC section 2 / paper Table 1:
+//   particle-particle  F = H R* / (6 h^2),  R* = Ri Rj / (Ri + Rj)
+//   particle-wall      F = H R  / (6 h^2)   (a wall is a sphere of infinite radius: R* -> R)
+//   h floored at h_min; zero beyond the cut-off h_cut.
+// The default cut-off is where F has fallen to a fraction f of the lighter body's weight W:
+//   H R* / (6 h_cut^2) = f W  =>  h_cut = sqrt(H R* / (6 f W)).
+#ifndef CFDDEM_VAN_DER_WAALS_H
+#define CFDDEM_VAN_DER_WAALS_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace cfddem {
+namespace vdw {
+
+// Defaults of the paper (section 2.2) and of SPEC section 2.
+constexpr double defaultMinSeparation = 4.0e-10;       // m
+constexpr double defaultCutoffWeightFraction = 0.05;   // of the lighter particle's weight
+
+// R* of two spheres; a wall is the limit Rj -> infinity, i.e. R* = Ri.
+inline double effectiveRadius(double radiusI, double radiusJ)
+{
+    return radiusI * radiusJ / (radiusI + radiusJ);
+}
+
+// Magnitude (N, attractive) of the Hamaker force at surface gap `gap` (m).
+// Overlap (gap <= 0) and gaps below the floor use the floor: the force is capped there.
+inline double forceMagnitude(double hamaker, double effRadius, double gap, double minSeparation)
+{
+    const double h = std::max(gap, minSeparation);
+    return hamaker * effRadius / (6.0 * h * h);
+}
+
+// Largest force the law gives: its value at the floor.
+inline double maxForce(double hamaker, double effRadius, double minSeparation)
+{
+    return forceMagnitude(hamaker, effRadius, minSeparation, minSeparation);
+}
+
+// Gap at which the force equals `fraction` * `weight` (m). Zero when H = 0.
+inline double cutoffFromWeight(double hamaker, double effRadius, double weight, double fraction)
+{
+    return std::sqrt(hamaker * effRadius / (6.0 * fraction * weight));
+}
+
+// The weight criterion stated on the force: the law is kept while F >= fraction * weight,
+// which for gaps above the floor is exactly gap <= cutoffFromWeight(...). Used by the DEM
+// model because it needs no square root per pair.
+inline bool withinWeightCutoff(double force, double weight, double fraction)
+{
+    return force >= fraction * weight;
+}
+
+// Weight of a sphere of the given radius and density (N).
+inline double sphereWeight(double radius, double density, double gravity)
+{
+    constexpr double pi = 3.14159265358979323846;
+    return 4.0 / 3.0 * pi * radius * radius * radius * density * gravity;
+}
+
+} // namespace vdw
+} // namespace cfddem
+
+#endif

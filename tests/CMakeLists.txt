@@ -1,0 +1,73 @@
+# All tests of the suite; `ctest` in the build folder runs them (see ../Alltest).
+cmake_minimum_required(VERSION 3.16)
+project(cfddem_tests CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+enable_testing()
+
+# --- pure C++ physics (coupling/core), GoogleTest ---------------------------------
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(coreUnitTests unit/vanDerWaalsTest.cpp)
+target_include_directories(coreUnitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
+target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
+target_link_libraries(coreUnitTests GTest::gtest_main)
+gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
+
+# --- LIGGGHTS with cohesion vdw, driven by input scripts --------------------------
+set(LIGGGHTS_BIN "" CACHE FILEPATH "the liggghts executable built by liggghts-plugins/Allwmake")
+set(LIGGGHTS_INCLUDE "" CACHE PATH "the prepared LIGGGHTS source (platforms/include/liggghts)")
+set(PYTHON /usr/bin/python3)
+set(LIGGGHTS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/liggghts)
+
+if(NOT LIGGGHTS_BIN)
+  message(FATAL_ERROR "set -DLIGGGHTS_BIN=<path to liggghts> (./Allwmake does)")
+endif()
+
+function(liggghts_test name input)
+  add_test(NAME liggghts.${name}
+           COMMAND ${PYTHON} ${LIGGGHTS_TESTS}/check.py --liggghts ${LIGGGHTS_BIN}
+                   --input ${LIGGGHTS_TESTS}/${input} ${ARGN})
+endfunction()
+
+liggghts_test(pair_forces pair_forces.in)
+liggghts_test(wall_forces_primitive wall_forces.in --var walltype primitive)
+liggghts_test(wall_forces_mesh wall_forces.in --var walltype mesh)
+liggghts_test(ceiling_holds_above_weight ceiling.in --var ratio 1.001)
+liggghts_test(ceiling_releases_below_weight ceiling.in --var ratio 0.999)
+liggghts_test(pair_holds_below_fmax separation.in --var ratio 0.999)
+liggghts_test(pair_separates_above_fmax separation.in --var ratio 1.001)
+
+# np = 2 gives the serial forces and trajectories (to round-off)
+liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12)
+# H = 0 costs nothing and changes nothing: bit-identical to no cohesion ...
+liggghts_test(zero_hamaker_equals_no_cohesion packing.in --compare final.dump
+              --var cohesion vdw --var H 0 --var-b cohesion off --var-b H 0 --tolerance 0)
+# ... while H > 0 does change the packing (the control that the comparison can fail)
+liggghts_test(cohesion_changes_the_packing packing.in --compare final.dump --expect-different
+              --var cohesion vdw --var H 3.6e-19 --var-b cohesion off --var-b H 0 --tolerance 1e-9)
+
+liggghts_test(bad_input_control bad_input.in --var case none)
+foreach(bad
+    "negative_hamaker|hamakerConstant for atom types 1 and 1 is -1e-19"
+    "infinite_hamaker|hamakerConstant for atom types 1 and 1 is inf"
+    "missing_hamaker|hamakerConstant"
+    "zero_min_separation|minSeparationDistance is 0"
+    "max_below_min|maxSeparationDistance is 1e-10"
+    "zero_weight_fraction|cutoffWeightFraction is 0"
+    "no_gravity|no 'fix gravity'")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 case)
+  list(GET parts 1 message)
+  liggghts_test(bad_input_${case} bad_input.in --var case ${case} --expect-error "ERROR.*${message}")
+endforeach()
+
+# the combinations the issue asks for are compiled in, not left to the generic fallback
+if(LIGGGHTS_INCLUDE)
+  foreach(normal HOOKE HOOKE_STIFFNESS HERTZ)
+    add_test(NAME liggghts.compiled_in_${normal}_history_vdw
+             COMMAND grep -q "GRAN_MODEL(${normal}, TANGENTIAL_HISTORY, COHESION_VDW, ROLLING_OFF, SURFACE_DEFAULT)"
+                     ${LIGGGHTS_INCLUDE}/style_contact_model.h)
+  endforeach()
+endif()

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Runs one LIGGGHTS input and checks what it prints.
+
+The input prints its checks as lines
+    CHECK <label> measured=<x> reference=<y> tolerance=<t> [absolute]
+(relative tolerance unless 'absolute'). The test fails if LIGGGHTS fails, if any check
+fails, or if the input printed no check at all, so it cannot pass vacuously.
+
+With --expect-error REGEX the run must instead stop with a non-zero exit and an output
+that matches REGEX (a LIGGGHTS 'ERROR' line), before the first time step.
+
+With --compare FILE the input runs twice, as given and with --np-b/--var-b, and the two
+copies of FILE it writes (a LIGGGHTS dump 'id x y z ...') must agree to --tolerance
+(absolute, per number; 0 demands identical numbers). Atoms are matched by their position
+in the first snapshot, since atom ids depend on the processor count.
+
+Usage: check.py --liggghts BIN --input FILE [--np N] [--var NAME VALUE]...
+                [--expect-error RE | --compare FILE [--np-b N] [--var-b NAME VALUE]... --tolerance T]
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+CHECK = re.compile(r"^CHECK\s+(\S+)\s+measured=(\S+)\s+reference=(\S+)\s+tolerance=(\S+)(\s+absolute)?\s*$")
+
+
+def mpi_prefix(np):
+    if np <= 1:
+        return []
+    return ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)]
+
+
+def read_dump(path):
+    """A LIGGGHTS dump 'id x y z ...' as a list of snapshots, each {id: [x, y, z, ...]}."""
+    snapshots, section = [], None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM:"):
+                section = line.split()[1]
+                if section == "ATOMS":
+                    snapshots.append({})
+                continue
+            if section == "ATOMS":
+                values = line.split()
+                snapshots[-1][int(values[0])] = [float(v) for v in values[1:]]
+    return snapshots
+
+
+def by_initial_position(snapshots):
+    """Rows ordered by each atom's position in the first snapshot. create_atoms numbers
+    atoms by processor, so ids differ between np = 1 and np = 2; positions do not."""
+    first = snapshots[0]
+    order = sorted(first, key=lambda i: tuple(round(c, 12) for c in first[i][:3]))
+    return [[snap[i] for i in order] for snap in snapshots]
+
+
+def compare_dumps(a, b, tolerance):
+    if len(a) != len(b) or any(len(sa) != len(sb) for sa, sb in zip(a, b)):
+        return "different numbers of snapshots or atoms", None
+    worst, numbers = 0.0, 0
+    for sa, sb in zip(by_initial_position(a), by_initial_position(b)):
+        for ra, rb in zip(sa, sb):
+            for x, y in zip(ra, rb):
+                worst = max(worst, abs(x - y))
+                numbers += 1
+    if numbers == 0:
+        return "no numbers to compare", None
+    return (None if worst <= tolerance else f"largest difference {worst:.3g} > {tolerance:g}"), (worst, numbers)
+
+
+def run_liggghts(binary, infile, np, variables, workdir, timeout):
+    cmd = mpi_prefix(np) + [binary, "-in", os.path.basename(infile), "-log", "log.liggghts"]
+    for name, value in variables:
+        cmd += ["-var", name, value]
+    # Support files (meshes, data) live beside the input.
+    for f in os.listdir(os.path.dirname(os.path.abspath(infile))):
+        src = os.path.join(os.path.dirname(os.path.abspath(infile)), f)
+        if os.path.isfile(src):
+            shutil.copy(src, workdir)
+    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, errors="replace", timeout=timeout)
+    return proc.returncode, proc.stdout
+
+
+def evaluate(output):
+    checks, failures = 0, []
+    for line in output.splitlines():
+        m = CHECK.match(line.strip())
+        if not m:
+            continue
+        checks += 1
+        label, measured, reference, tol = m.group(1), float(m.group(2)), float(m.group(3)), float(m.group(4))
+        absolute = bool(m.group(5))
+        err = abs(measured - reference) if absolute else abs(measured - reference) / max(abs(reference), 1e-300)
+        ok = err <= tol
+        print(f"{'PASS' if ok else 'FAIL'} {label}: measured={measured:.10g} reference={reference:.10g} "
+              f"{'abs' if absolute else 'rel'}_error={err:.3g} tolerance={tol:g}")
+        if not ok:
+            failures.append(label)
+    return checks, failures
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--liggghts", required=True)
+    ap.add_argument("--input", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    ap.add_argument("--expect-error")
+    ap.add_argument("--timeout", type=float, default=600)
+    ap.add_argument("--compare")
+    ap.add_argument("--np-b", type=int)
+    ap.add_argument("--var-b", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    ap.add_argument("--tolerance", type=float, default=0.0)
+    ap.add_argument("--expect-different", action="store_true",
+                    help="the two runs must differ by more than --tolerance (a control for --compare)")
+    args = ap.parse_args()
+
+    if args.compare:
+        dumps = []
+        for np, variables in ((args.np, args.var), (args.np_b or args.np, args.var_b or args.var)):
+            with tempfile.TemporaryDirectory(prefix="liggghts-test-") as workdir:
+                rc, output = run_liggghts(args.liggghts, args.input, np, variables, workdir, args.timeout)
+                if rc != 0:
+                    print(output[-5000:])
+                    print(f"FAIL: LIGGGHTS exited with {rc} (np={np}, vars={variables})")
+                    return 1
+                dumps.append(read_dump(os.path.join(workdir, args.compare)))
+            print(f"run np={np} vars={variables}: {output.strip().splitlines()[-1] if output.strip() else ''}")
+        problem, stats = compare_dumps(dumps[0], dumps[1], args.tolerance)
+        if args.expect_different:
+            if problem and stats is not None:
+                print(f"PASS: the runs differ as they must ({problem})")
+                print("1 passed, 0 failed")
+                return 0
+            print(f"FAIL: the runs were expected to differ by more than {args.tolerance:g}: {problem or 'they agree'}")
+            print("0 passed, 1 failed")
+            return 1
+        if problem:
+            print(f"FAIL: {args.compare} differs between the runs: {problem}")
+            print("0 passed, 1 failed")
+            return 1
+        print(f"PASS: {stats[1]} numbers of {args.compare} agree, largest difference {stats[0]:.3g} "
+              f"(tolerance {args.tolerance:g})")
+        print("1 passed, 0 failed")
+        return 0
+
+    with tempfile.TemporaryDirectory(prefix="liggghts-test-") as workdir:
+        rc, output = run_liggghts(args.liggghts, args.input, args.np, args.var, workdir, args.timeout)
+
+    if args.expect_error:
+        matched = re.search(args.expect_error, output)
+        stepped = re.search(r"^Step\s", output, re.MULTILINE)
+        print(output[-3000:])
+        if rc == 0 or not matched or stepped:
+            print(f"FAIL: expected a non-zero exit with output matching /{args.expect_error}/ before any "
+                  f"time step; got exit {rc}, match={bool(matched)}, stepped={bool(stepped)}")
+            return 1
+        print(f"PASS: stopped with exit {rc} and /{args.expect_error}/")
+        return 0
+
+    if rc != 0:
+        print(output[-5000:])
+        print(f"FAIL: LIGGGHTS exited with {rc}")
+        return 1
+    checks, failures = evaluate(output)
+    if checks == 0:
+        print(output[-5000:])
+        print("FAIL: the input printed no CHECK line")
+        return 1
+    print(f"{checks - len(failures)} passed, {len(failures)} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
