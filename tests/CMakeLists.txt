@@ -56,6 +56,7 @@ foreach(bad
     "zero_min_separation|minSeparationDistance is 0"
     "max_below_min|maxSeparationDistance is 1e-10"
     "zero_weight_fraction|cutoffWeightFraction is 0"
+    "max_separation_beyond_neighbor_range|cut-off gap 1e-05 m.*neigh_modify contact_distance_factor"
     "no_gravity|no 'fix gravity'")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 case)
