@@ -49,6 +49,9 @@ liggghts_test(cohesion_changes_the_packing packing.in --compare final.dump --exp
               --var cohesion vdw --var H 3.6e-19 --var-b cohesion off --var-b H 0 --tolerance 1e-9)
 
 liggghts_test(bad_input_control bad_input.in --var case none)
+liggghts_test(max_separation_widens_neighbor_range max_separation.in)
+liggghts_test(inserted_beyond_neighbor_range_stops inserted_late.in --allow-steps
+              --expect-error "ERROR.*cut-off gap 1e-05 m.*neigh_modify contact_distance_factor")
 foreach(bad
     "negative_hamaker|hamakerConstant for atom types 1 and 1 is -1e-19"
     "infinite_hamaker|hamakerConstant for atom types 1 and 1 is inf"
@@ -56,7 +59,6 @@ foreach(bad
     "zero_min_separation|minSeparationDistance is 0"
     "max_below_min|maxSeparationDistance is 1e-10"
     "zero_weight_fraction|cutoffWeightFraction is 0"
-    "max_separation_beyond_neighbor_range|cut-off gap 1e-05 m.*neigh_modify contact_distance_factor"
     "no_gravity|no 'fix gravity'")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 case)

@@ -22,8 +22,9 @@
 
     The force acts before contact, so the model implements surfacesClose
     and enlarges the neighbor contact distance (neigh_modify
-    contact_distance_factor); a pair whose cut-off lies beyond that
-    distance stops the run with an error saying which factor is needed.
+    contact_distance_factor, 1.01 unless set larger); a pair whose cut-off
+    lies beyond that distance stops the run with an error saying which
+    factor is needed.
 ------------------------------------------------------------------------- */
 
 #ifdef COHESION_MODEL
@@ -45,6 +46,7 @@ COHESION_MODEL(COHESION_VDW,vdw,9)
 #include "cfddem/vanDerWaals.h"
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace LIGGGHTS {
 
@@ -57,11 +59,12 @@ namespace ContactModels {
     CohesionModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase * cmb) :
       CohesionModelBase(lmp, hsetup, cmb),
       hamaker(NULL),
+      typeStride(0),
       minSeparation(cfddem::vdw::defaultMinSeparation),
       cutoffWeightFraction(cfddem::vdw::defaultCutoffWeightFraction),
       maxSeparation(-1.0),
       gravity(0.0),
-      fixGravity(NULL),
+      maxHamaker(0.0),
       tangentialReduce_(false)
     {}
 
@@ -77,20 +80,23 @@ namespace ContactModels {
       registry.registerProperty("hamakerConstant", &createHamakerConstant);
       registry.connect("hamakerConstant", hamaker, "cohesion_model vdw");
 
-      const int ntypes = registry.max_type();
+      readOptionalScalar("minSeparationDistance", minSeparation);
+      if (!std::isfinite(minSeparation) || minSeparation <= 0.0)
+        fail("minSeparationDistance", minSeparation, "a finite value > 0 (m)");
+
+      // LIGGGHTS reads the pairs of the types in use (particles and walls).
+      typeStride = registry.max_type() + 1;
+      laws.assign(typeStride * typeStride, cfddem::vdw::HamakerLaw());
       bool anyCohesion = false;
-      for (int i = 1; i <= ntypes; i++)
-        for (int j = 1; j <= ntypes; j++)
+      for (int i = 1; i < typeStride; i++)
+        for (int j = 1; j < typeStride; j++)
         {
           const double H = hamaker[i][j];
           if (!std::isfinite(H) || H < 0.0)
             fail("hamakerConstant", H, "a finite value >= 0 (J)", i, j);
+          laws[i * typeStride + j] = cfddem::vdw::HamakerLaw(H, minSeparation);
           anyCohesion = anyCohesion || H > 0.0;
         }
-
-      readOptionalScalar("minSeparationDistance", minSeparation);
-      if (!std::isfinite(minSeparation) || minSeparation <= 0.0)
-        fail("minSeparationDistance", minSeparation, "a finite value > 0 (m)");
 
       readOptionalScalar("cutoffWeightFraction", cutoffWeightFraction);
       if (!std::isfinite(cutoffWeightFraction) || cutoffWeightFraction <= 0.0)
@@ -106,14 +112,16 @@ namespace ContactModels {
         }
       }
       else
-        fixGravity = findGravity();
-      gravity = 0.0;  // re-read at each run: fix gravity may have changed
+        gravity = gravityMagnitude();
+
+      maxHamaker = 0.0;
+      for (size_t k = 0; k < laws.size(); k++) maxHamaker = std::max(maxHamaker, laws[k].hamaker());
 
       // The force acts across a gap: ask the neighbor code to hand us pairs and walls
       // that are close but not touching. Without cohesion nothing changes, so that
       // H = 0 everywhere gives the trajectories of no cohesion bit for bit.
       if (anyCohesion)
-        neighbor->register_contact_dist_factor(defaultContactDistanceFactor);
+        neighbor->register_contact_dist_factor(contactDistanceFactorNeeded());
 
       if (force->cg_active())
         error->cg(FLERR, "cohesion model vdw");
@@ -123,14 +131,18 @@ namespace ContactModels {
     inline void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
-    // Touching (overlap): the gap is negative, so the law uses the floor.
+    // Touching (overlap): the gap is below the floor, so the force is the capped one.
+    // This is the hot path of a dense bed: no division beyond R*, no square root.
     inline void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
     {
-      const double H = hamaker[sidata.itype][sidata.jtype];
-      if (H == 0.0) return;
+      const cfddem::vdw::HamakerLaw & law = lawFor(sidata);
+      if (!law.active()) return;
 
-      const double Fn = attraction(sidata, H, sidata.r, true);
-      if (Fn == 0.0) return;
+      const double effRadius = effectiveRadius(sidata);
+      if (neighbor->ago == 0)
+        checkNeighborRange(law, effRadius, sidata.is_wall ? sidata.radi : sidata.radsum, sidata);
+      if (!keeps(law, effRadius, 0.0, sidata)) return;
+      const double Fn = law.maxForce(effRadius);
 
       if (tangentialReduce_) sidata.Fn -= Fn;
       if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
@@ -138,19 +150,23 @@ namespace ContactModels {
     }
 
     // Close but not touching: LIGGGHTS calls this for pairs within the contact
-    // distance factor and for walls within (factor - 1) R.
+    // distance factor times the radius sum, and for walls within (factor - 1) R.
     inline void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
     {
-      const double H = hamaker[scdata.itype][scdata.jtype];
-      if (H == 0.0) return;
+      const cfddem::vdw::HamakerLaw & law = lawFor(scdata);
+      if (!law.active()) return;
 
       const double r = std::sqrt(scdata.rsq);
-      const double Fn = attraction(scdata, H, r, false);
-      if (Fn == 0.0)
+      const double lengthScale = scdata.is_wall ? scdata.radi : scdata.radsum;
+      const double gap = r - lengthScale;
+      const double effRadius = effectiveRadius(scdata);
+      if (neighbor->ago == 0) checkNeighborRange(law, effRadius, lengthScale, scdata);
+      if (!keeps(law, effRadius, gap, scdata))
       {
         if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
         return;
       }
+      const double Fn = law.force(effRadius, gap);
 
       const double rinv = 1.0 / r;
       const double en[3] = { scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv };
@@ -160,8 +176,8 @@ namespace ContactModels {
     }
 
   private:
-    // 1 % of the radius sum: for the paper's 580 um beads a 5.8 um margin, about
-    // 300 times the largest cut-off of SPEC section 2.
+    // Before any particle exists: 1 % of the radius sum, for the paper's 580 um beads a
+    // 5.8 um margin, about 300 times the largest cut-off of SPEC section 2.
     static constexpr double defaultContactDistanceFactor = 1.01;
 
     static MatrixProperty * createHamakerConstant(PropertyRegistry & registry, const char * caller, bool)
@@ -169,45 +185,74 @@ namespace ContactModels {
       return MODEL_PARAMS::createPerTypePairProperty(registry, "hamakerConstant", caller);
     }
 
-    // Magnitude of the attraction (N), zero beyond the cut-off. `r` is the centre
-    // distance (pairs) or the centre-to-wall distance (walls).
-    inline double attraction(const SurfacesCloseData & d, double H, double r, bool touching) const
+    inline const cfddem::vdw::HamakerLaw & lawFor(const SurfacesCloseData & d) const
+    {
+      return laws[d.itype * typeStride + d.jtype];
+    }
+
+    // R* of the pair; a wall is a sphere of infinite radius, R* = R.
+    static inline double effectiveRadius(const SurfacesCloseData & d)
+    {
+      return d.is_wall ? d.radi : cfddem::vdw::effectiveRadius(d.radi, d.radj);
+    }
+
+    // Whether the cut-off keeps the force at this gap: the given maxSeparationDistance,
+    // or F >= cutoffWeightFraction * weight of the lighter body (SPEC section 2).
+    inline bool keeps(const cfddem::vdw::HamakerLaw & law, double effRadius, double gap,
+                      const SurfacesCloseData & d) const
+    {
+      if (maxSeparation >= 0.0) return gap <= maxSeparation;
+      return law.reaches(effRadius, gap, cutoffWeightFraction * lighterWeight(d));
+    }
+
+    inline double lighterWeight(const SurfacesCloseData & d) const
     {
       const double * const rmass = atom->rmass;
-      // Read here, not cached: other models and neigh_modify may raise it after us.
-      const double contactGapFactor = neighbor->contactDistanceFactor - 1.0;
-      double effRadius, gap, lighterMass, contactGap;
-      if (d.is_wall)
-      {
-        effRadius = d.radi;
-        gap = r - d.radi;
-        lighterMass = rmass[d.i];
-        contactGap = contactGapFactor * d.radi;
-      }
-      else
-      {
-        effRadius = cfddem::vdw::effectiveRadius(d.radi, d.radj);
-        gap = r - d.radsum;
-        lighterMass = std::min(rmass[d.i], rmass[d.j]);
-        contactGap = contactGapFactor * d.radsum;
-      }
-      if (touching) gap = std::min(gap, 0.0);
+      const double mass = d.is_wall ? rmass[d.i] : std::min(rmass[d.i], rmass[d.j]);
+      return mass * gravity;
+    }
 
-      const double F = cfddem::vdw::forceMagnitude(H, effRadius, gap, minSeparation);
+    // Contact distance factor that covers the cut-off of every particle present, with
+    // 50 % margin: the worst case is a particle and a wall, and among particles the one
+    // with the smallest R m (the cut-off gap over R grows as 1/sqrt(R m)). Particles
+    // inserted later are covered by checkNeighborRange, which names the factor needed.
+    double contactDistanceFactorNeeded() const
+    {
+      const double * const radius = atom->radius;
+      const double * const rmass = atom->rmass;
+      double local[2] = { 1e300, 1e300 };  // min R, min R m
+      for (int i = 0; i < atom->nlocal; i++)
+      {
+        local[0] = std::min(local[0], radius[i]);
+        local[1] = std::min(local[1], radius[i] * rmass[i]);
+      }
+      double global[2];
+      MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+      if (global[0] >= 1e300) return defaultContactDistanceFactor;  // no particles yet
+
+      double gapOverRadius;
+      if (maxSeparation >= 0.0)
+        gapOverRadius = maxSeparation / global[0];
+      else  // wall: h_cut / R = sqrt(H R / (6 f m g)) / R
+        gapOverRadius = std::sqrt(maxHamaker / (6.0 * cutoffWeightFraction * gravity * global[1]));
+      return 1.0 + 1.5 * gapOverRadius;
+    }
+
+    // A pair of these sizes whose cut-off lies beyond the distance the neighbor lists
+    // hand to surfacesClose would silently lose its force at larger gaps. Every pair
+    // that comes near passes through here first, so checking here catches it.
+    inline void checkNeighborRange(const cfddem::vdw::HamakerLaw & law, double effRadius,
+                                   double lengthScale, const SurfacesCloseData & d) const
+    {
+      // Read here, not cached: other models and neigh_modify may raise it after us.
+      const double contactGap = (neighbor->contactDistanceFactor - 1.0) * lengthScale;
       if (maxSeparation >= 0.0)
       {
-        if (touching && maxSeparation > contactGap) neighborRangeTooShort(d, maxSeparation, contactGap);
-        return gap > maxSeparation ? 0.0 : F;
+        if (maxSeparation > contactGap) neighborRangeTooShort(d, maxSeparation, contactGap);
       }
-
-      // fix gravity sets its vector in its init(), which runs after ours: read it here, once.
-      if (gravity == 0.0) gravity = gravityMagnitude();
-      const double weightCut = cutoffWeightFraction * lighterMass * gravity;
-      // Checked on touching pairs: a pair of these sizes whose cut-off lies beyond
-      // the contact distance would silently lose its force at larger gaps.
-      if (touching && cfddem::vdw::forceMagnitude(H, effRadius, contactGap, minSeparation) >= weightCut)
-        neighborRangeTooShort(d, cfddem::vdw::cutoffFromWeight(H, effRadius, lighterMass * gravity, cutoffWeightFraction), contactGap);
-      return cfddem::vdw::withinWeightCutoff(F, lighterMass * gravity, cutoffWeightFraction) ? F : 0.0;
+      else if (law.reaches(effRadius, contactGap, cutoffWeightFraction * lighterWeight(d)))
+        neighborRangeTooShort(d, cfddem::vdw::cutoffFromWeight(law.hamaker(), effRadius, lighterWeight(d),
+                                                             cutoffWeightFraction), contactGap);
     }
 
     // Attractive: against the outward normal en (from j, or from the wall, to i).
@@ -238,25 +283,23 @@ namespace ContactModels {
       return true;
     }
 
-    FixGravity * findGravity()
+    // |g| of the input's fix gravity. Its vector is set in its init(), which LIGGGHTS runs
+    // after ours; that init() only looks things up and is idempotent, so we run it first.
+    double gravityMagnitude()
     {
-      FixGravity * fix = static_cast<FixGravity *>(modify->find_fix_style("gravity", 0));
-      if (!fix)
+      FixGravity * fixGravity = static_cast<FixGravity *>(modify->find_fix_style("gravity", 0));
+      if (!fixGravity)
         error->all(FLERR, "cohesion model vdw: the cut-off from cutoffWeightFraction needs the "
                           "particle weight, but the input has no 'fix gravity'. Add one, or give the "
                           "cut-off gap with 'fix ... property/global maxSeparationDistance scalar <m>'");
-      return fix;
-    }
-
-    double gravityMagnitude() const
-    {
+      fixGravity->init();
       double g[3];
       fixGravity->get_gravity(g);
       const double magnitude = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
       if (!std::isfinite(magnitude) || magnitude <= 0.0)
-        error->one(FLERR, "cohesion model vdw: fix gravity has zero or undefined magnitude at "
-                          "the first step; the cutoffWeightFraction criterion needs a constant gravity. "
-                          "Give maxSeparationDistance instead");
+        error->all(FLERR, "cohesion model vdw: fix gravity has zero or variable magnitude; the "
+                          "cutoffWeightFraction criterion needs a constant gravity. Give "
+                          "maxSeparationDistance instead");
       return magnitude;
     }
 
@@ -284,12 +327,14 @@ namespace ContactModels {
       error->one(FLERR, msg);
     }
 
-    double ** hamaker;
+    double ** hamaker;           // the registry's matrix (it keeps our address: a member)
+    std::vector<cfddem::vdw::HamakerLaw> laws;  // per (itype, jtype), row stride typeStride
+    int typeStride;
     double minSeparation;
     double cutoffWeightFraction;
     double maxSeparation;        // < 0: weight criterion
-    mutable double gravity;      // |g| of fix gravity, read at the first force evaluation
-    FixGravity * fixGravity;
+    double gravity;              // |g| of fix gravity (weight criterion only)
+    double maxHamaker;
     bool tangentialReduce_;
   };
 

@@ -7,7 +7,8 @@ The input prints its checks as lines
 fails, or if the input printed no check at all, so it cannot pass vacuously.
 
 With --expect-error REGEX the run must instead stop with a non-zero exit and an output
-that matches REGEX (a LIGGGHTS 'ERROR' line), before the first time step.
+that matches REGEX (a LIGGGHTS 'ERROR' line), before the first time step (or at any time
+with --allow-steps).
 
 With --compare FILE the input runs twice, as given and with --np-b/--var-b, and the two
 copies of FILE it writes (a LIGGGHTS dump 'id x y z ...') must agree to --tolerance
@@ -111,6 +112,8 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     ap.add_argument("--expect-error")
+    ap.add_argument("--allow-steps", action="store_true",
+                    help="with --expect-error: the error may come after time stepping began")
     ap.add_argument("--timeout", type=float, default=600)
     ap.add_argument("--compare")
     ap.add_argument("--np-b", type=int)
@@ -156,7 +159,7 @@ def main():
         matched = re.search(args.expect_error, output)
         stepped = re.search(r"^Step\s", output, re.MULTILINE)
         print(output[-3000:])
-        if rc == 0 or not matched or stepped:
+        if rc == 0 or not matched or (stepped and not args.allow_steps):
             print(f"FAIL: expected a non-zero exit with output matching /{args.expect_error}/ before any "
                   f"time step; got exit {rc}, match={bool(matched)}, stepped={bool(stepped)}")
             return 1

@@ -80,6 +80,28 @@ TEST(VanDerWaals, WeightCriterionKeepsTheForceExactlyUpToTheCutoffGap)
     EXPECT_FALSE(vdw::withinWeightCutoff(beyond, W, 0.05));
 }
 
+TEST(VanDerWaals, ReachesAgreesWithTheForceAcrossTheFloorAndTheCutoff)
+{
+    const vdw::HamakerLaw law(3.6e-19, hMin);
+    const double Rs = vdw::effectiveRadius(radius, radius), W = beadWeight();
+    const double hCut = vdw::cutoffFromWeight(law.hamaker(), Rs, W, 0.05);
+    for (double gap : {-1e-6, 0.0, 0.5 * hMin, hMin, 2e-9, hCut * (1 - 1e-9), hCut * (1 + 1e-9), 1e-6})
+    {
+        EXPECT_EQ(law.reaches(Rs, gap, 0.05 * W), law.force(Rs, gap) >= 0.05 * W) << "gap " << gap;
+    }
+    EXPECT_TRUE(law.reaches(Rs, hCut * (1 - 1e-9), 0.05 * W));
+    EXPECT_FALSE(law.reaches(Rs, hCut * (1 + 1e-9), 0.05 * W));
+    // a threshold above F_max is never reached, not even in contact
+    EXPECT_FALSE(law.reaches(Rs, -1e-6, 1.0001 * law.maxForce(Rs)));
+}
+
+TEST(VanDerWaals, InactiveLawForZeroHamaker)
+{
+    EXPECT_FALSE(vdw::HamakerLaw(0.0, hMin).active());
+    EXPECT_FALSE(vdw::HamakerLaw().active());
+    EXPECT_TRUE(vdw::HamakerLaw(1e-21, hMin).active());
+}
+
 TEST(VanDerWaals, SphereWeightOfThePapersBead)
 {
     // SPEC section 2: m g = 1.5594e-6 N.

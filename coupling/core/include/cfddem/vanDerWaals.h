@@ -28,18 +28,58 @@ inline double effectiveRadius(double radiusI, double radiusJ)
     return radiusI * radiusJ / (radiusI + radiusJ);
 }
 
-// Magnitude (N, attractive) of the Hamaker force at surface gap `gap` (m).
-// Overlap (gap <= 0) and gaps below the floor use the floor: the force is capped there.
+// The law for one pair of materials (one Hamaker constant), with the constants every
+// evaluation needs computed once: the DEM evaluates it for every close pair at every step.
+class HamakerLaw
+{
+public:
+    HamakerLaw() = default;
+    HamakerLaw(double hamaker, double minSeparation)
+        : hamaker_(hamaker),
+          minSeparation_(minSeparation),
+          hamakerOverSix_(hamaker / 6.0),
+          floorForcePerRadius_(hamaker / (6.0 * minSeparation * minSeparation))
+    {}
+
+    double hamaker() const { return hamaker_; }
+    double minSeparation() const { return minSeparation_; }
+    bool active() const { return hamaker_ > 0.0; }
+
+    // Magnitude (N, attractive) at surface gap `gap` (m). Overlap (gap <= 0) and gaps
+    // below the floor use the floor: the force is capped there.
+    double force(double effRadius, double gap) const
+    {
+        if (gap <= minSeparation_) return floorForcePerRadius_ * effRadius;
+        return hamakerOverSix_ * effRadius / (gap * gap);
+    }
+
+    // Largest force the law gives: its value at the floor (F_max of SPEC section 2).
+    double maxForce(double effRadius) const { return floorForcePerRadius_ * effRadius; }
+
+    // Whether force(effRadius, gap) >= threshold, without a division: the DEM asks this
+    // of every close pair, and most of them lie beyond the cut-off.
+    bool reaches(double effRadius, double gap, double threshold) const
+    {
+        if (gap <= minSeparation_) return floorForcePerRadius_ * effRadius >= threshold;
+        return hamakerOverSix_ * effRadius >= threshold * gap * gap;
+    }
+
+private:
+    double hamaker_ = 0.0;
+    double minSeparation_ = defaultMinSeparation;
+    double hamakerOverSix_ = 0.0;
+    double floorForcePerRadius_ = 0.0;
+};
+
+// The same law in one call, for checks and tables.
 inline double forceMagnitude(double hamaker, double effRadius, double gap, double minSeparation)
 {
-    const double h = std::max(gap, minSeparation);
-    return hamaker * effRadius / (6.0 * h * h);
+    return HamakerLaw(hamaker, minSeparation).force(effRadius, gap);
 }
 
-// Largest force the law gives: its value at the floor.
 inline double maxForce(double hamaker, double effRadius, double minSeparation)
 {
-    return forceMagnitude(hamaker, effRadius, minSeparation, minSeparation);
+    return HamakerLaw(hamaker, minSeparation).maxForce(effRadius);
 }
 
 // Gap at which the force equals `fraction` * `weight` (m). Zero when H = 0.
