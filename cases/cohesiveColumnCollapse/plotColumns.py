@@ -60,7 +60,7 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         runs[name] = read_snapshots(path)
 
-    fig = plt.figure(figsize=(13, 7))
+    fig = plt.figure(figsize=(15, 7))
     grid = fig.add_gridspec(2, 2, height_ratios=[1.3, 1])
     summary = {}
     for k, (name, snaps) in enumerate(runs.items()):
@@ -78,7 +78,7 @@ def main():
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("z (mm)")
         ax.set_aspect("equal")
-        ax.set_xlim(0, 60)
+        ax.set_xlim(0, 100)
         ax.set_ylim(0, 30)
         ax.legend(loc="upper right")
         fig.colorbar(sc, ax=ax, label="initial height (mm)", shrink=0.7)
