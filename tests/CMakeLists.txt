@@ -9,7 +9,7 @@ enable_testing()
 # --- pure C++ physics (coupling/core), GoogleTest ---------------------------------
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(coreUnitTests unit/vanDerWaalsTest.cpp)
+add_executable(coreUnitTests unit/vanDerWaalsTest.cpp unit/dragTest.cpp)
 target_include_directories(coreUnitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
 target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
 target_link_libraries(coreUnitTests GTest::gtest_main)
