@@ -74,3 +74,20 @@ if(LIGGGHTS_INCLUDE)
                      ${LIGGGHTS_INCLUDE}/style_contact_model.h)
   endforeach()
 endif()
+
+# --- OpenFOAM side of the coupling: run-time selection from couplingProperties --------
+set(OPENFOAM_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
+set(DRAG_DICTS ${OPENFOAM_TESTS}/dragModelSelection/dicts)
+foreach(law DiFelice Gidaspow)
+  add_test(NAME openfoam.drag_model_selects_${law}
+           COMMAND ${OPENFOAM_TESTS}/run dragModelSelection ${DRAG_DICTS}/${law})
+endforeach()
+add_test(NAME openfoam.drag_model_unknown_lists_valid_types
+         COMMAND ${OPENFOAM_TESTS}/run --expect-fatal "Unknown dragModel type Stokes"
+                 --expect-fatal "Valid dragModel types" --expect-fatal "DiFelice Gidaspow"
+                 --expect-fatal "file: .*Stokes from line"
+                 dragModelSelection ${DRAG_DICTS}/Stokes)
+add_test(NAME openfoam.drag_model_misspelt_key
+         COMMAND ${OPENFOAM_TESTS}/run --expect-fatal "FATAL IO ERROR"
+                 --expect-fatal "Entry 'dragModel' not found in dictionary .*misspeltKey"
+                 dragModelSelection ${DRAG_DICTS}/misspeltKey)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 
 namespace drag = cfddem::drag;
@@ -32,6 +33,27 @@ TEST(DiFelice, FiniteAtZeroSlipAndContinuousThere)
     EXPECT_TRUE(std::isfinite(k0));
     EXPECT_GT(k0, 0.0);
     EXPECT_NEAR(kSmall, k0, 1e-4 * k0);
+}
+
+TEST(DiFelice, ZeroSlipRaisesNoFloatingPointException)
+{
+    // Regression: log10(0) raised FE_DIVBYZERO, which OpenFOAM's FOAM_SIGFPE turns into a crash.
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const double k = drag::diFeliceCoefficient(air, d, 0.4, 0.0);
+    EXPECT_FALSE(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW)) << k;
+}
+
+TEST(Gidaspow, FiniteForALoneParticleAndAtZeroSlip)
+{
+    // Regression: K = beta V / (1 - eps) divided 0 by 0 at eps = 1.
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const double lone = drag::gidaspowCoefficient(air, d, 1.0, 1.0);
+    const double still = drag::gidaspowCoefficient(air, d, 0.9, 0.0);
+    EXPECT_FALSE(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW));
+    EXPECT_GT(lone, 0.0);
+    EXPECT_GT(still, 0.0);
+    // and continuous on the way there
+    EXPECT_NEAR(drag::gidaspowCoefficient(air, d, 1.0 - 1e-9, 1.0), lone, 1e-6 * lone);
 }
 
 TEST(DiFelice, SingleSphereIsTheDallavalleDrag)

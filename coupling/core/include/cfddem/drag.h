@@ -36,42 +36,37 @@ inline double reynolds(const Fluid& f, double diameter, double voidage, double s
 inline double diFeliceCoefficient(const Fluid& f, double diameter, double voidage, double slip)
 {
     const double re = reynolds(f, diameter, voidage, slip);
-    const double logRe = std::log10(re);  // -inf at zero slip: chi -> 3.7, as the limit
-    const double chi = 3.7 - 0.65 * std::exp(-0.5 * (1.5 - logRe) * (1.5 - logRe));
+    // chi -> 3.7 as Re -> 0; the branch keeps log10(0) (a floating-point exception under
+    // OpenFOAM's FOAM_SIGFPE) out of the zero-slip case.
+    const double chi = re > 0.0 ? 3.7 - 0.65 * std::exp(-0.5 * std::pow(1.5 - std::log10(re), 2)) : 3.7;
     const double root = 0.63 * std::sqrt(slip) + 4.8 * std::sqrt(f.viscosity / (f.density * diameter * voidage));
     const double cdTimesSlip = root * root;
     return pi / 8.0 * cdTimesSlip * f.density * diameter * diameter * std::pow(voidage, 2.0 - chi);
 }
 
-// Schiller-Naumann drag coefficient, the dilute branch of Gidaspow (Wen and Yu 1966).
-inline double schillerNaumannCd(double re)
-{
-    if (re >= 1000.0) return 0.44;
-    if (re <= 0.0) return 0.0;  // used only as Cd * Re below; see gidaspowCoefficient
-    return 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687));
-}
+inline double sphereVolume(double diameter) { return pi / 6.0 * diameter * diameter * diameter; }
 
-// Gidaspow (1994): Ergun for eps < 0.8, Wen-Yu above. Interphase coefficient beta
-// (kg/m^3/s) per unit volume of mixture, turned into K = beta V_p / (1 - eps).
-// In model A the dense branch gives Ergun's pressure drop exactly (SPEC V4).
-inline double gidaspowBeta(const Fluid& f, double diameter, double voidage, double slip)
+// Gidaspow (1994): Ergun for eps < 0.8, Wen-Yu above. K = beta V_p / (1 - eps), with the
+// factor (1 - eps) of beta cancelled by hand, so that K stays finite for a lone particle
+// (eps -> 1). In model A the dense branch gives Ergun's pressure drop exactly (SPEC V4).
+inline double gidaspowCoefficient(const Fluid& f, double diameter, double voidage, double slip)
 {
-    const double solids = 1.0 - voidage;
+    const double volume = sphereVolume(diameter);
     if (voidage < 0.8)
-        return 150.0 * solids * solids * f.viscosity / (voidage * diameter * diameter)
-             + 1.75 * solids * f.density * slip / diameter;
-    // Wen-Yu: 3/4 Cd eps (1-eps) rho |u_r| / d eps^-2.65, Cd |u_r| via Re to stay finite.
+        return (150.0 * (1.0 - voidage) * f.viscosity / (voidage * diameter * diameter)
+                + 1.75 * f.density * slip / diameter) * volume;
+    // Wen-Yu: beta = 3/4 C_d eps (1 - eps) rho |u_r| / d eps^-2.65, with Schiller-Naumann
+    // C_d (0.44 above Re = 1000); C_d |u_r| taken through C_d Re to stay finite at zero slip.
     const double re = reynolds(f, diameter, voidage, slip);
     const double cdTimesRe = re >= 1000.0 ? 0.44 * re : 24.0 * (1.0 + 0.15 * std::pow(re, 0.687));
     const double cdTimesSlip = cdTimesRe * f.viscosity / (f.density * diameter * voidage);
-    return 0.75 * cdTimesSlip * voidage * solids * f.density / diameter * std::pow(voidage, -2.65);
+    return 0.75 * cdTimesSlip * voidage * f.density / diameter * std::pow(voidage, -2.65) * volume;
 }
 
-inline double sphereVolume(double diameter) { return pi / 6.0 * diameter * diameter * diameter; }
-
-inline double gidaspowCoefficient(const Fluid& f, double diameter, double voidage, double slip)
+// The same law as the interphase coefficient beta (kg/m^3/s) per unit volume of mixture.
+inline double gidaspowBeta(const Fluid& f, double diameter, double voidage, double slip)
 {
-    return gidaspowBeta(f, diameter, voidage, slip) * sphereVolume(diameter) / (1.0 - voidage);
+    return gidaspowCoefficient(f, diameter, voidage, slip) * (1.0 - voidage) / sphereVolume(diameter);
 }
 
 // Ergun (1952) pressure gradient (Pa/m) of a packed bed at superficial velocity U.
