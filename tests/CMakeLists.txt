@@ -15,6 +15,10 @@ target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
 target_link_libraries(coreUnitTests GTest::gtest_main)
 gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 
+# Reference of the V6 single-particle validation, from the same core formulas
+add_executable(settlingReference validation/settlingReference.cpp)
+target_include_directories(settlingReference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
+
 # --- LIGGGHTS with cohesion vdw, driven by input scripts --------------------------
 set(LIGGGHTS_BIN "" CACHE FILEPATH "the liggghts executable built by liggghts-plugins/Allwmake")
 set(LIGGGHTS_INCLUDE "" CACHE PATH "the prepared LIGGGHTS source (platforms/include/liggghts)")
@@ -36,6 +40,7 @@ liggghts_test(wall_forces_primitive wall_forces.in --var walltype primitive)
 liggghts_test(wall_forces_mesh wall_forces.in --var walltype mesh)
 liggghts_test(ceiling_holds_above_weight ceiling.in --var ratio 1.001)
 liggghts_test(ceiling_releases_below_weight ceiling.in --var ratio 0.999)
+liggghts_test(implicit_drag_relaxation implicit_drag.in)
 liggghts_test(pair_holds_below_fmax separation.in --var ratio 0.999)
 liggghts_test(pair_separates_above_fmax separation.in --var ratio 1.001)
 

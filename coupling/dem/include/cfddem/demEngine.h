@@ -1,0 +1,76 @@
+// The DEM side of the coupling as seen by the CFD side: a LIGGGHTS instance run as a
+// library on the solver's MPI communicator, behind plain types only (DESIGN: the DEM
+// adapter is the one place that includes LIGGGHTS; this header includes neither LIGGGHTS
+// nor OpenFOAM, so the two never meet in one translation unit).
+//
+// Particles are indexed 0..nLocal()-1 on each rank, in LIGGGHTS' own order; an index is
+// valid until the next run(). The fluid forces go to LIGGGHTS' `fix cfd/drag/implicit`
+// (liggghts-plugins), which applies Ksl (uf - v) + fExplicit + fStress at every DEM step.
+#ifndef CFDDEM_DEM_ENGINE_H
+#define CFDDEM_DEM_ENGINE_H
+
+#include <mpi.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace cfddem {
+
+// A DEM input that the coupling cannot run with, e.g. no time step or a contact model
+// whose contact time is unknown. what() names the file and the offending setting.
+struct DemInputError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+class DemEngine
+{
+public:
+    // Runs the LIGGGHTS input script (its directory becomes LIGGGHTS' working directory
+    // for the script's relative paths); LIGGGHTS' log goes to logFile, its screen output
+    // is suppressed unless echoScreen.
+    DemEngine(MPI_Comm comm, const std::string& inputScript, const std::string& logFile, bool echoScreen);
+    ~DemEngine();
+    DemEngine(const DemEngine&) = delete;
+    DemEngine& operator=(const DemEngine&) = delete;
+
+    const std::string& inputScript() const;
+    double timestep() const;          // s
+    long long timestepIndex() const;  // LIGGGHTS' step counter
+    double gravity(double g[3]) const; // from `fix gravity`; returns |g| (0 without one)
+
+    // Shortest contact time of the input's spring model (SPEC section 2: linear spring
+    // k_n, t_c = pi sqrt(m_eff / k_n), m_eff = m/2 of the lightest particle present).
+    // Throws DemInputError when the input gives no k_n (e.g. a Hertz model).
+    double contactTime() const;
+
+    // Runs n DEM steps with the fluid forces last set.
+    void run(long long n);
+
+    int nLocal() const;
+    long long nGlobal() const;
+    const double* position(int i) const;
+    const double* velocity(int i) const;
+    double radius(int i) const;
+    double mass(int i) const;
+    long long id(int i) const;
+
+    // Fluid forces on particle i for the next run(): K (N s/m), uf (m/s), fExplicit and
+    // fStress (N), see fix cfd/drag/implicit.
+    void setFluidForce(int i, double K, const double uf[3], const double fExplicit[3], const double fStress[3]);
+    // Drag impulse (N s) fix cfd/drag/implicit gave particle i since the last reset.
+    const double* fluidImpulse(int i) const;
+    void resetFluidImpulse();
+
+    // Runs one LIGGGHTS command (e.g. "write_restart DEM/restart.bed").
+    void command(const std::string& line);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace cfddem
+
+#endif

@@ -1,0 +1,598 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "fvMatrices.H"
+#include "mathematicalConstants.H"
+#include "PstreamBuffers.H"
+#include "OSspecific.H"
+
+#include <chrono>
+#include <cmath>
+
+namespace
+{
+
+using steadyClock = std::chrono::steady_clock;
+
+Foam::scalar secondsSince(const steadyClock::time_point& t0)
+{
+    return std::chrono::duration<double>(steadyClock::now() - t0).count();
+}
+
+// One visiting particle: x(3) v(3) r J(3) index(on its DEM rank) id
+enum record { X = 0, V = 3, R = 6, J = 7, INDEX = 10, ID = 11, recordSize = 12 };
+
+// One reply: index K uf(3) fExplicit(3) fStress(3)
+enum reply { RINDEX = 0, RK = 1, RUF = 2, REXPL = 5, RSTRESS = 8, replySize = 11 };
+
+Foam::vector vec(const Foam::scalar* p)
+{
+    return Foam::vector(p[0], p[1], p[2]);
+}
+
+bool readModelA(const Foam::dictionary& dict)
+{
+    const Foam::word type(dict.getOrDefault<Foam::word>("modelType", "A"));
+    if (type != "A" && type != "B")
+    {
+        FatalIOErrorInFunction(dict)
+            << "modelType is " << type << "; it must be A (the paper's Eq. 4)"
+            << " or B (SPEC section 3)" << Foam::exit(Foam::FatalIOError);
+    }
+    return type == "A";
+}
+
+Foam::scalar readMinVoidage(const Foam::dictionary& dict)
+{
+    const Foam::scalar v(dict.getOrDefault<Foam::scalar>("minVoidage", 0.2));
+    if (!(v > 0 && v < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "minVoidage is " << v << "; it must lie in (0, 1)"
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return v;
+}
+
+// Exchanges per-rank lists: send[proci] goes to rank proci; returns what
+// each rank sent here, concatenated, with the sender of each block in from.
+Foam::scalarList exchange
+(
+    Foam::List<Foam::DynamicList<Foam::scalar>>& send,
+    const Foam::label stride,
+    Foam::labelList& from
+)
+{
+    using namespace Foam;
+    const label me = Pstream::myProcNo();
+    DynamicList<scalar> all;
+    DynamicList<label> origin;
+    auto append = [&](const UList<scalar>& block, const label proci)
+    {
+        all.append(block);
+        for (label k = 0; k < block.size()/stride; k++) origin.append(proci);
+    };
+    if (!Pstream::parRun())
+    {
+        append(send[me], me);
+    }
+    else
+    {
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        forAll(send, proci)
+        {
+            if (proci != me && send[proci].size())
+            {
+                UOPstream os(proci, buffers);
+                os << static_cast<const UList<scalar>&>(send[proci]);
+            }
+        }
+        labelList recvSizes;
+        buffers.finishedSends(recvSizes);
+        append(send[me], me);
+        forAll(send, proci)
+        {
+            if (proci != me && recvSizes[proci])
+            {
+                UIPstream is(proci, buffers);
+                const scalarList block(is);
+                append(block, proci);
+            }
+        }
+    }
+    from.transfer(origin);
+    return scalarList(std::move(all));
+}
+
+}
+
+Foam::demCoupling::demCloud::demCloud
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const dimensionedScalar& rho,
+    const dimensionedScalar& nu
+)
+:
+    mesh_(U.mesh()),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    rho_(rho),
+    nu_(nu),
+    modelA_(readModelA(dict_)),
+    minVoidage_(readMinVoidage(dict_)),
+    ownsMpi_(false),
+    dem_(),
+    demStepsPerCfdStep_(0),
+    drag_(dragModel::New(dict_, cfddem::drag::Fluid{rho.value(), rho.value()*nu.value()})),
+    voidage_(voidageModel::New(dict_, mesh_)),
+    coupling_(momentumCoupling::New(dict_)),
+    forces_(),
+    search_(mesh_),
+    procBounds_(Pstream::nProcs()),
+    cellOfId_(),
+    voidfraction_
+    (
+        IOobject
+        (
+            "voidfraction",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh_
+    ),
+    fields_(mesh_),
+    gasTaken_(Zero),
+    gasPending_(Zero),
+    particlesGiven_(Zero),
+    nParticles_(0),
+    particleMass_(0)
+{
+    const wordList forceNames(dict_.get<wordList>("forceModels"));
+    forces_.setSize(forceNames.size());
+    forAll(forceNames, i)
+    {
+        if (!modelA_ && forceNames[i] == "pressureGradient")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "forceModels has pressureGradient with modelType B: in model"
+                << " B the gas pressure gradient is in the drag (SPEC section 3)"
+                << exit(FatalIOError);
+        }
+        forces_.set(i, forceModel::New(dict_, forceNames[i]));
+    }
+
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        // A serial OpenFOAM run does not start MPI; LIGGGHTS needs it.
+        MPI_Init(nullptr, nullptr);
+        ownsMpi_ = true;
+    }
+
+    const Time& runTime = mesh_.time();
+    const fileName caseDir(runTime.rootPath()/runTime.globalCaseName());
+    const fileName demInput(dict_.get<fileName>("demInput"));
+    const fileName demPath(demInput.isAbsolute() ? demInput : caseDir/demInput);
+    if (!isFile(demPath))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "demInput is " << demInput << "; there is no file " << demPath
+            << exit(FatalIOError);
+    }
+    Info<< "Running the DEM input " << demPath << " (LIGGGHTS log: "
+        << caseDir/"log.liggghts" << ")" << endl;
+    try
+    {
+        dem_.reset
+        (
+            new cfddem::DemEngine
+            (
+                MPI_COMM_WORLD,
+                demPath,
+                caseDir/"log.liggghts",
+                dict_.getOrDefault<bool>("demScreen", false)
+            )
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+
+    checkTimeSteps();
+
+    // Each rank's mesh bounds, slightly grown so that a sphere touching a
+    // processor face reaches both sides.
+    boundBox local(mesh_.points(), false);
+    local.inflate(1e-9);
+    procBounds_[Pstream::myProcNo()] = local;
+    Pstream::gatherList(procBounds_);
+    Pstream::scatterList(procBounds_);
+
+    sendParticlesToCells();
+    locate();
+    computeVoidage();
+    // Forces from the initial gas field; not given to the DEM, whose first
+    // interval the gas has not yet taken part in.
+    computeForces(U, p, false);
+    voidfraction_.oldTime();
+    checkCellSize();
+
+    Info<< "DEM: " << nParticles_ << " particles, " << particleMass_
+        << " kg, DEM timestep " << dem_->timestep() << " s, "
+        << demStepsPerCfdStep_ << " DEM steps per CFD step" << nl << endl;
+
+    if (Pstream::master())
+    {
+        const fileName dir(caseDir/"postProcessing"/"demCoupling"/runTime.timeName());
+        mkDir(dir);
+        log_.reset(new OFstream(dir/"coupling.dat"));
+        log_()
+            << "# time nParticles particleMass[kg] gasVolume[m3]"
+            << " gasTaken[Ns](x y z) gasPending[Ns](x y z)"
+            << " particlesGiven[Ns](x y z) momentumImbalance" << nl;
+        log_().precision(16);
+    }
+}
+
+Foam::demCoupling::demCloud::~demCloud()
+{
+    dem_.reset();
+    if (ownsMpi_)
+    {
+        MPI_Finalize();
+    }
+}
+
+void Foam::demCoupling::demCloud::checkTimeSteps()
+{
+    const Time& runTime = mesh_.time();
+    const scalar cfdDt = runTime.deltaTValue();
+    const scalar demDt = dem_->timestep();
+    const fileName& input = dem_->inputScript();
+    if (runTime.controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "adjustTimeStep is yes; the coupling needs a fixed deltaT, an"
+            << " integer multiple of the DEM timestep " << demDt << " s of "
+            << input << exit(FatalIOError);
+    }
+    const scalar ratio = cfdDt/demDt;
+    const label n = label(std::round(ratio));
+    if (n < 1 || mag(ratio - n) > 1e-6*ratio)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "deltaT is " << cfdDt << " s; it must be an integer multiple of"
+            << " the DEM timestep " << demDt << " s of " << input
+            << " (the ratio is " << ratio << ")" << exit(FatalIOError);
+    }
+    demStepsPerCfdStep_ = n;
+
+    scalar contactTime = 0;
+    try
+    {
+        contactTime = dem_->contactTime();
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    if (demDt > 0.2*contactTime)
+    {
+        FatalErrorInFunction
+            << input << ": timestep is " << demDt << " s; it must be at most a"
+            << " fifth of the contact time pi sqrt(m_eff/k_n) = " << contactTime
+            << " s, i.e. <= " << 0.2*contactTime << " s" << exit(FatalError);
+    }
+}
+
+void Foam::demCoupling::demCloud::checkCellSize() const
+{
+    scalar dMax = 0;
+    for (label k = 0; k < visitors_.size()/recordSize; k++)
+    {
+        dMax = max(dMax, 2*visitors_[k*recordSize + R]);
+    }
+    reduce(dMax, maxOp<scalar>());
+    label nSmall = 0;
+    scalar smallest = GREAT;
+    forAll(mesh_.cells(), celli)
+    {
+        const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
+        const scalar extent = cmptMin(bb.span());
+        smallest = min(smallest, extent);
+        if (extent < 3*dMax) nSmall++;
+    }
+    reduce(nSmall, sumOp<label>());
+    reduce(smallest, minOp<scalar>());
+    if (nSmall)
+    {
+        WarningInFunction
+            << nSmall << " cells are smaller than 3 particle diameters (smallest"
+            << " cell extent " << smallest << " m, largest particle diameter "
+            << dMax << " m): their voidage is noisy and may reach minVoidage "
+            << minVoidage_ << endl;
+    }
+}
+
+void Foam::demCoupling::demCloud::sendParticlesToCells()
+{
+    const auto t0 = steadyClock::now();
+    const cfddem::DemEngine& dem = *dem_;
+    List<DynamicList<scalar>> send(Pstream::nProcs());
+    vector given(Zero);
+    scalar mass = 0;
+    for (label i = 0; i < dem.nLocal(); i++)
+    {
+        const point c(vec(dem.position(i)));
+        const scalar r = dem.radius(i);
+        const vector v(vec(dem.velocity(i)));
+        const vector J(vec(dem.fluidImpulse(i)));
+        given += J;
+        mass += dem.mass(i);
+        forAll(procBounds_, proci)
+        {
+            if (procBounds_[proci].overlaps(c, r*r))
+            {
+                DynamicList<scalar>& s = send[proci];
+                s.append(c.x()); s.append(c.y()); s.append(c.z());
+                s.append(v.x()); s.append(v.y()); s.append(v.z());
+                s.append(r);
+                s.append(J.x()); s.append(J.y()); s.append(J.z());
+                s.append(scalar(i));
+                s.append(scalar(dem.id(i)));
+            }
+        }
+    }
+    dem_->resetFluidImpulse();
+    particlesGiven_ += returnReduce(given, sumOp<vector>());
+    particleMass_ = returnReduce(mass, sumOp<scalar>());
+    nParticles_ = dem.nGlobal();
+
+    visitors_ = exchange(send, recordSize, visitorOrigin_);
+    time_.exchange += secondsSince(t0);
+}
+
+void Foam::demCoupling::demCloud::locate()
+{
+    const auto t0 = steadyClock::now();
+    const label n = visitors_.size()/recordSize;
+    visitorCell_.setSize(n);
+    Map<label> cells(2*n + 1);
+    for (label k = 0; k < n; k++)
+    {
+        const scalar* rec = &visitors_[k*recordSize];
+        const point c(vec(rec + X));
+        const label id = label(rec[ID]);
+        // Walk from last step's cell; the octree where there is none (a
+        // particle new to this rank) or the walk fails.
+        const label seed = cellOfId_.lookup(id, -1);
+        label celli = seed >= 0 ? search_.findCell(c, seed, false) : -1;
+        if (celli < 0)
+        {
+            celli = search_.findCell(c, -1, true);
+        }
+        visitorCell_[k] = celli;
+        if (celli >= 0)
+        {
+            cells.set(id, celli);
+        }
+    }
+    cellOfId_.transfer(cells);
+    time_.locate += secondsSince(t0);
+}
+
+void Foam::demCoupling::demCloud::computeVoidage()
+{
+    const auto t0 = steadyClock::now();
+    scalarField solid(mesh_.nCells(), Zero);
+    forAll(visitorCell_, k)
+    {
+        const scalar* rec = &visitors_[k*recordSize];
+        voidage_->addParticle(vec(rec + X), rec[R], visitorCell_[k], solid);
+    }
+    voidfraction_.primitiveFieldRef() = max(1 - solid/mesh_.V(), minVoidage_);
+    voidfraction_.correctBoundaryConditions();
+    time_.voidage += secondsSince(t0);
+}
+
+void Foam::demCoupling::demCloud::computeForces
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const bool giveToDem
+)
+{
+    auto t0 = steadyClock::now();
+    for (forceModel& f : forces_)
+    {
+        f.update(U, p, rho_, nu_);
+    }
+    const label nCells = mesh_.nCells();
+    scalarField Ksum(nCells, Zero);
+    vectorField KvSum(nCells, Zero), dragSum(nCells, Zero), Jsum(nCells, Zero);
+    List<DynamicList<scalar>> replies(Pstream::nProcs());
+    forAll(visitorCell_, k)
+    {
+        const label c = visitorCell_[k];
+        if (c < 0) continue;
+        const scalar* rec = &visitors_[k*recordSize];
+        const vector v(vec(rec + V));
+        const scalar r = rec[R];
+        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
+        const scalar eps = voidfraction_[c];
+        const vector& u = U[c];
+        scalar K = drag_->coefficient(2*r, eps, mag(u - v));
+        if (!modelA_)
+        {
+            K /= eps;  // model B: f_B = f_d / eps (Zhou et al. 2010, set I)
+        }
+        vector fStress(Zero);
+        for (const forceModel& f : forces_)
+        {
+            fStress += f.force(c, Vp);
+        }
+        scalar demK;
+        vector demUf, demExplicit;
+        coupling_->particleDrag(K, u, v, demK, demUf, demExplicit);
+
+        Ksum[c] += K;
+        KvSum[c] += K*v;
+        dragSum[c] += K*(u - v);
+        Jsum[c] += vec(rec + J);
+
+        DynamicList<scalar>& s = replies[visitorOrigin_[k]];
+        s.append(rec[INDEX]);
+        s.append(demK);
+        for (const vector& w : {demUf, demExplicit, fStress})
+        {
+            s.append(w.x()); s.append(w.y()); s.append(w.z());
+        }
+    }
+
+    const scalarField rhoV(rho_.value()*mesh_.V().field());
+    const scalar interval = demStepsPerCfdStep_*dem_->timestep();
+    fields_.Ksl.primitiveFieldRef() = Ksum/rhoV;
+    vectorField& Us = fields_.Us.primitiveFieldRef();
+    forAll(Us, c)
+    {
+        Us[c] = Ksum[c] > 0 ? KvSum[c]/Ksum[c] : vector::zero;
+    }
+    fields_.explicitDrag.primitiveFieldRef() = dragSum/rhoV;
+    fields_.deliveredDrag.primitiveFieldRef() = Jsum/(rhoV*interval);
+    fields_.Ksl.correctBoundaryConditions();
+    fields_.Us.correctBoundaryConditions();
+    fields_.explicitDrag.correctBoundaryConditions();
+    fields_.deliveredDrag.correctBoundaryConditions();
+    time_.forces += secondsSince(t0);
+
+    t0 = steadyClock::now();
+    labelList from;
+    const scalarList back(exchange(replies, replySize, from));
+    cfddem::DemEngine& dem = *dem_;
+    boolList answered(dem.nLocal(), false);
+    for (label k = 0; k < back.size()/replySize; k++)
+    {
+        const scalar* rep = &back[k*replySize];
+        const label i = label(rep[RINDEX]);
+        answered[i] = true;
+        if (giveToDem)
+        {
+            dem.setFluidForce(i, rep[RK], rep + RUF, rep + REXPL, rep + RSTRESS);
+        }
+    }
+    time_.exchange += secondsSince(t0);
+
+    label nOutside = 0;
+    boundBox outside;
+    long long firstId = -1;
+    forAll(answered, i)
+    {
+        if (!answered[i])
+        {
+            if (!nOutside) firstId = dem.id(i);
+            nOutside++;
+            outside.add(point(vec(dem.position(i))));
+        }
+    }
+    if (returnReduce(nOutside, sumOp<label>()))
+    {
+        reduce(nOutside, sumOp<label>());
+        outside.reduce();
+        FatalErrorInFunction
+            << nOutside << " of " << nParticles_ << " DEM particles have their"
+            << " centre outside the CFD mesh (rank " << Pstream::myProcNo()
+            << ": first id " << label(firstId) << "); their centres span "
+            << outside << ", the mesh spans " << mesh_.bounds()
+            << ". The DEM region and walls must lie inside the mesh."
+            << exit(FatalError);
+    }
+}
+
+void Foam::demCoupling::demCloud::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p
+)
+{
+    const auto t0 = steadyClock::now();
+    dem_->run(demStepsPerCfdStep_);
+    time_.dem += secondsSince(t0);
+
+    sendParticlesToCells();
+    locate();
+    computeVoidage();
+    computeForces(U, p, true);
+}
+
+Foam::tmp<Foam::fvVectorMatrix> Foam::demCoupling::demCloud::dragSource
+(
+    volVectorField& U
+) const
+{
+    return coupling_->gasSource(fields_, U);
+}
+
+void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)
+{
+    const scalar interval = demStepsPerCfdStep_*dem_->timestep();
+    const scalarField rhoVdt(rho_.value()*mesh_.V().field()*interval);
+    const tmp<volVectorField> taken(coupling_->gasTaken(fields_, U));
+    const tmp<volVectorField> pending(coupling_->pending(fields_, U));
+    gasTaken_ += gSum(rhoVdt*taken().primitiveField());
+    gasPending_ = gSum(rhoVdt*pending().primitiveField());
+    fields_.pendingDrag = pending();
+    writeLog();
+}
+
+Foam::tmp<Foam::volScalarField>
+Foam::demCoupling::demCloud::pressureWeight() const
+{
+    if (modelA_)
+    {
+        return tmp<volScalarField>::New("pressureWeight", voidfraction_);
+    }
+    return volScalarField::New
+    (
+        "pressureWeight",
+        mesh_,
+        dimensionedScalar("one", dimless, 1)
+    );
+}
+
+Foam::scalar Foam::demCoupling::demCloud::momentumImbalance() const
+{
+    return
+        mag(gasTaken_ - gasPending_ - particlesGiven_)
+       /max(mag(particlesGiven_), VSMALL);
+}
+
+void Foam::demCoupling::demCloud::writeLog() const
+{
+    const scalar gasVolume = gSum(voidfraction_.primitiveField()*mesh_.V().field());
+    if (!log_.valid()) return;
+    OFstream& os = log_.ref();
+    os  << mesh_.time().timeName() << ' ' << nParticles_ << ' ' << particleMass_
+        << ' ' << gasVolume;
+    for (const vector& w : {gasTaken_, gasPending_, particlesGiven_})
+    {
+        os << ' ' << w.x() << ' ' << w.y() << ' ' << w.z();
+    }
+    os << ' ' << momentumImbalance() << nl;
+    os.flush();
+}

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+
+Class
+    Foam::demCoupling::demCloud
+
+Description
+    The DEM particles as the gas sees them, in the manner of CFDEMcoupling's
+    cfdemCloud: LIGGGHTS runs as a library on every rank of the solver's MPI
+    job, and each coupling interval (DESIGN, "One coupling step")
+        DEM runs N steps -> x, v, r go to the ranks whose cells they touch
+        -> locate (OpenFOAM's meshSearch) -> voidage -> forces per particle
+        -> forces back to the particle's DEM rank -> the gas solve takes
+        the drag source.
+    Parallel exchange is many-to-many: a particle goes only to the ranks
+    whose mesh bounding box its sphere overlaps, so traffic per rank scales
+    with the particles per rank. The rank holding the cell of a particle's
+    centre computes its forces (SPEC section 4, Feng et al.).
+
+    Read from constant/couplingProperties (an annotated example is in
+    cases/.../constant/couplingProperties):
+    \verbatim
+        demInput          "DEM/in.bed";   // LIGGGHTS input, case-relative
+        modelType         A;              // A (default) or B, SPEC section 3
+        dragModel         DiFelice;
+        voidageModel      divided;
+        momentumCoupling  implicit;
+        forceModels       (pressureGradient);
+        minVoidage        0.2;            // optional floor of eps
+        demScreen         false;          // optional: LIGGGHTS to stdout
+    \endverbatim
+
+SourceFiles
+    demCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCoupling_demCloud_H
+#define demCoupling_demCloud_H
+
+#include "IOdictionary.H"
+#include "volFields.H"
+#include "fvMatricesFwd.H"
+#include "Map.H"
+#include "OFstream.H"
+#include "PtrList.H"
+#include "boundBox.H"
+#include "meshSearch.H"
+#include "dragModel.H"
+#include "voidageModel.H"
+#include "momentumCoupling.H"
+#include "forceModel.H"
+#include "couplingFields.H"
+#include "cfddem/demEngine.h"
+
+#include <memory>
+
+namespace Foam
+{
+namespace demCoupling
+{
+
+class demCloud
+{
+public:
+
+    //- Wall time (s) of the parts of the coupling, summed over the run
+    struct timings
+    {
+        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, forces = 0;
+        scalar coupling() const { return exchange + locate + voidage + forces; }
+    };
+
+private:
+
+        const fvMesh& mesh_;
+        IOdictionary dict_;
+        const dimensionedScalar rho_;
+        const dimensionedScalar nu_;
+        const bool modelA_;
+        const scalar minVoidage_;
+        bool ownsMpi_;
+        std::unique_ptr<cfddem::DemEngine> dem_;
+        label demStepsPerCfdStep_;
+        autoPtr<dragModel> drag_;
+        autoPtr<voidageModel> voidage_;
+        autoPtr<momentumCoupling> coupling_;
+        PtrList<forceModel> forces_;
+        const meshSearch search_;
+
+        //- Bounds of every rank's mesh, for the many-to-many exchange
+        List<boundBox> procBounds_;
+
+        //- Centre cell of each particle (by DEM id) at the last locate: the
+        //  seed of the next search
+        Map<label> cellOfId_;
+
+        volScalarField voidfraction_;
+        couplingFields fields_;
+
+        //- Particles that visit this rank, stride recordSize: x v r J index id
+        scalarList visitors_;
+        labelList visitorOrigin_;
+        labelList visitorCell_;
+
+        //- Momentum (N s) bookkeeping of SPEC section 4 over the run
+        vector gasTaken_, gasPending_, particlesGiven_;
+
+        label nParticles_;
+        scalar particleMass_;
+        timings time_;
+        mutable autoPtr<OFstream> log_;
+
+    // Private Member Functions
+
+        void checkTimeSteps();
+        void checkCellSize() const;
+        void sendParticlesToCells();
+        void locate();
+        void computeVoidage();
+        void computeForces
+        (
+            const volVectorField& U,
+            const volScalarField& p,
+            const bool giveToDem
+        );
+        void writeLog() const;
+
+public:
+
+    //- Run the DEM input and compute the initial voidage; U and p are the
+    //  solver's (kinematic p), rho and nu the gas density and viscosity
+    demCloud
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const dimensionedScalar& rho,
+        const dimensionedScalar& nu
+    );
+
+    ~demCloud();
+
+    //- One coupling interval: DEM steps, exchange, voidage, forces
+    void evolve(const volVectorField& U, const volScalarField& p);
+
+    //- The drag source of the gas momentum equation (per unit density)
+    tmp<fvVectorMatrix> dragSource(volVectorField& U) const;
+
+    //- After the gas solve: account the momentum exchanged this step
+    void gasSolved(const volVectorField& U);
+
+    const volScalarField& voidfraction() const { return voidfraction_; }
+
+    //- Model A (gas feels -eps grad p) or B (gas feels -grad p)
+    bool modelA() const { return modelA_; }
+
+    //- w of the gas pressure term -w grad p: eps in model A, 1 in model B
+    tmp<volScalarField> pressureWeight() const;
+
+    label demStepsPerCfdStep() const { return demStepsPerCfdStep_; }
+
+    const timings& wallTimes() const { return time_; }
+
+    //- Relative momentum imbalance |taken - pending - given| / |given|
+    scalar momentumImbalance() const;
+};
+
+} // End namespace demCoupling
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+
+Application
+    cfdDemFoam
+
+Description
+    Transient solver for the volume-averaged, incompressible, laminar gas of
+    a gas-solid bed coupled to LIGGGHTS (SPEC sections 3-4): PIMPLE, the drag
+    source semi-implicit in the momentum equation, model A (the paper's
+    Eq. 4: the gas feels -eps grad p and the particles -V_p grad p) or B.
+
+        d(eps)/dt + div(eps U) = 0
+        d(eps U)/dt + div(eps U U) - div(eps nu grad U)
+            = -eps grad p (model A; -grad p in B) - F_fp/rho + eps g
+
+    with p the kinematic pressure (p/rho) and U the interstitial gas
+    velocity. The particles and their coupling live in demCoupling::demCloud
+    (constant/couplingProperties); the DEM input is a LIGGGHTS script.
+
+Usage
+    cfdDemFoam [-case dir]
+    decomposePar && mpirun -np N cfdDemFoam -parallel
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "demCloud.H"
+#include "runProgress.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Volume-averaged gas coupled to LIGGGHTS particles (CFD-DEM)"
+    );
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    runProgress progress(runTime);
+
+    while (runTime.run())
+    {
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        cloud.evolve(U, p);
+
+        progress.startCfd();
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+        cloud.gasSolved(U);
+        progress.stopCfd();
+
+        runTime.write();
+
+        if (runTime.writeTime())
+        {
+            progress.report(cloud.wallTimes());
+        }
+    }
+
+    if (!runTime.writeTime())
+    {
+        progress.report(cloud.wallTimes());
+    }
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,34 @@
+// Pressure equation of the volume-averaged continuity, d(eps)/dt + div(eps U) = 0,
+// with U = HbyA - rAU w grad p (w = eps in model A, 1 in B), so that the face
+// flux eps_f U_f . S = eps_f HbyA_f . S - eps_f w_f rAU_f grad(p)_f . S.
+volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
+surfaceScalarField Dp
+(
+    "Dp",
+    voidfractionf*fvc::interpolate(pressureWeight)*fvc::interpolate(rAU)
+);
+volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+surfaceScalarField phiHbyA("phiHbyA", voidfractionf*fvc::flux(HbyA));
+
+while (pimple.correctNonOrthogonal())
+{
+    fvScalarMatrix pEqn
+    (
+        fvm::laplacian(Dp, p) == fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+    );
+
+    pEqn.setReference(pRefCell, pRefValue);
+
+    pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+
+    if (pimple.finalNonOrthogonalIter())
+    {
+        phi = phiHbyA - pEqn.flux();
+    }
+}
+
+p.relax();
+
+U = HbyA - rAU*pressureWeight*fvc::grad(p);
+U.correctBoundaryConditions();

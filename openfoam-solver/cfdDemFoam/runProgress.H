@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+
+Class
+    runProgress
+
+Description
+    The progress line a long CFD-DEM run prints at each write: simulated
+    time, percent done, ETA, and where the wall time went (DEM, coupling,
+    CFD), e.g.
+        Progress: t = 0.25 s of 1 s (25.0 %), ETA 00:03:10 | wall 63 s:
+        DEM 41 s (65 %), coupling 9 s (14 %), CFD 13 s (21 %)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef runProgress_H
+#define runProgress_H
+
+#include "Time.H"
+#include "demCloud.H"
+
+#include <chrono>
+#include <cstdio>
+
+class runProgress
+{
+    using clock = std::chrono::steady_clock;
+
+    const Foam::Time& runTime_;
+    const Foam::scalar startTime_;
+    const clock::time_point wallStart_;
+    clock::time_point cfdStart_;
+    Foam::scalar cfd_ = 0;
+
+    static Foam::scalar since(const clock::time_point& t)
+    {
+        return std::chrono::duration<double>(clock::now() - t).count();
+    }
+
+public:
+
+    explicit runProgress(const Foam::Time& runTime)
+    :
+        runTime_(runTime),
+        startTime_(runTime.value()),
+        wallStart_(clock::now()),
+        cfdStart_(wallStart_)
+    {}
+
+    void startCfd() { cfdStart_ = clock::now(); }
+    void stopCfd() { cfd_ += since(cfdStart_); }
+
+    Foam::scalar cfdSeconds() const { return cfd_; }
+
+    void report(const Foam::demCoupling::demCloud::timings& t) const
+    {
+        using Foam::scalar;
+        const scalar wall = since(wallStart_);
+        const scalar span = runTime_.endTime().value() - startTime_;
+        const scalar done = span > 0 ? (runTime_.value() - startTime_)/span : 1;
+        const scalar eta = done > 0 ? wall*(1 - done)/done : 0;
+        const long s = long(eta + 0.5);
+        char etaText[32];
+        std::snprintf(etaText, sizeof etaText, "%02ld:%02ld:%02ld", s/3600, (s/60)%60, s%60);
+        auto share = [wall](scalar x) { return wall > 0 ? 100*x/wall : 0; };
+        char line[512];
+        std::snprintf
+        (
+            line, sizeof line,
+            "Progress: t = %g s of %g s (%.1f %%), ETA %s | wall %.1f s: "
+            "DEM %.1f s (%.0f %%), coupling %.1f s (%.0f %%), CFD %.1f s (%.0f %%)",
+            runTime_.value(), runTime_.endTime().value(), 100*done, etaText, wall,
+            t.dem, share(t.dem), t.coupling(), share(t.coupling()), cfd_, share(cfd_)
+        );
+        Foam::Info<< line << Foam::nl << Foam::endl;
+    }
+};
+
+#endif
