@@ -15,9 +15,9 @@ target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
 target_link_libraries(coreUnitTests GTest::gtest_main)
 gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 
-# Reference of the V6 single-particle validation, from the same core formulas
-add_executable(settlingReference validation/settlingReference.cpp)
-target_include_directories(settlingReference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
+# References of the validations (tests/validation), from the same core formulas
+add_executable(reference validation/reference.cpp)
+target_include_directories(reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
 
 # --- LIGGGHTS with cohesion vdw, driven by input scripts --------------------------
 set(LIGGGHTS_BIN "" CACHE FILEPATH "the liggghts executable built by liggghts-plugins/Allwmake")
@@ -96,3 +96,29 @@ add_test(NAME openfoam.drag_model_misspelt_key
          COMMAND ${OPENFOAM_TESTS}/run --expect-fatal "FATAL IO ERROR"
                  --expect-fatal "Entry 'dragModel' not found in dictionary .*misspeltKey"
                  dragModelSelection ${DRAG_DICTS}/misspeltKey)
+
+# --- cfdDemFoam: bad input stops before time stepping, naming file, key and value ---------
+function(bad_input name mutation)
+  add_test(NAME openfoam.cfdDemFoam_${name} COMMAND ${OPENFOAM_TESTS}/badInput ${mutation} ${ARGN})
+  set_tests_properties(openfoam.cfdDemFoam_${name} PROPERTIES TIMEOUT 150)
+endfunction()
+bad_input(deltaT_not_multiple_of_dem_timestep deltaT
+  --expect-fatal "FATAL IO ERROR" --expect-fatal "deltaT is 0.000123 s. it must be an integer multiple of the DEM timestep 5e-06 s"
+  --expect-fatal "file: .*system/controlDict")
+bad_input(dem_timestep_above_fifth_of_contact_time demTimestep
+  --expect-fatal "in.settling.: timestep is 1e-05 s. it must be at most a fifth of the contact time pi sqrt\\(m_eff/k_n\\) = 2.80079.*e-05 s")
+bad_input(particles_outside_mesh outsideMesh
+  --expect-fatal "1 of 1 DEM particles have their centre outside the CFD mesh"
+  --expect-fatal "their centres span \\(0.03 0.01 1.5\\)")
+bad_input(missing_coupling_key missingKey
+  --expect-fatal "Entry 'dragModel' not found in dictionary .*constant/couplingProperties")
+bad_input(unknown_voidage_model unknownModel
+  --expect-fatal "Unknown voidageModel type dividedd" --expect-fatal "centre divided"
+  --expect-fatal "file: .*couplingProperties")
+bad_input(liggghts_error_surfaces liggghtsError
+  --expect-fatal "LIGGGHTS ERROR: Invalid fix style: .no/such/style.")
+bad_input(liggghts_error_parallel_no_hang liggghtsErrorParallel
+  --expect-fatal "LIGGGHTS ERROR: Invalid fix style: .no/such/style.")
+bad_input(small_cells_warn smallCells
+  --expect-output "21600 cells are smaller than 3 particle diameters"
+  --expect-output "^End")

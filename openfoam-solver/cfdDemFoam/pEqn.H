@@ -11,6 +11,10 @@ surfaceScalarField Dp
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA("phiHbyA", voidfractionf*fvc::flux(HbyA));
 
+// fixedFluxPressure patches (the distributor) get the gradient that gives
+// their flux U_b . S; it is the volume-averaged flux where eps_b = 1 there.
+constrainPressure(p, U, phiHbyA, Dp);
+
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn

@@ -20,6 +20,7 @@ Description
 #include "demCloud.H"
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 
 class runProgress
@@ -31,6 +32,7 @@ class runProgress
     const clock::time_point wallStart_;
     clock::time_point cfdStart_;
     Foam::scalar cfd_ = 0;
+    Foam::label steps_ = 0;
 
     static Foam::scalar since(const clock::time_point& t)
     {
@@ -48,7 +50,7 @@ public:
     {}
 
     void startCfd() { cfdStart_ = clock::now(); }
-    void stopCfd() { cfd_ += since(cfdStart_); }
+    void stopCfd() { cfd_ += since(cfdStart_); steps_++; }
 
     Foam::scalar cfdSeconds() const { return cfd_; }
 
@@ -71,6 +73,18 @@ public:
             "DEM %.1f s (%.0f %%), coupling %.1f s (%.0f %%), CFD %.1f s (%.0f %%)",
             runTime_.value(), runTime_.endTime().value(), 100*done, etaText, wall,
             t.dem, share(t.dem), t.coupling(), share(t.coupling()), cfd_, share(cfd_)
+        );
+        Foam::Info<< line << Foam::nl;
+        // The benchmark's split, per coupling interval (one CFD step)
+        const scalar n = steps_ > 0 ? scalar(steps_) : 1;
+        std::snprintf
+        (
+            line, sizeof line,
+            "Per coupling interval (ms): DEM %.3f exchange %.3f locate %.3f "
+            "voidage %.3f forces %.3f CFD %.3f; coupling overhead %.1f %% of the total",
+            1e3*t.dem/n, 1e3*t.exchange/n, 1e3*t.locate/n, 1e3*t.voidage/n,
+            1e3*t.forces/n, 1e3*cfd_/n,
+            100*(t.coupling() + cfd_)/std::max(t.dem + t.coupling() + cfd_, 1e-300)
         );
         Foam::Info<< line << Foam::nl << Foam::endl;
     }

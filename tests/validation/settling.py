@@ -3,7 +3,6 @@ velocity along the velocity history of the single-particle ODE.
     settling.py <case>   (after Allrun; reads DEM/post/velocity.dat)
 """
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -14,11 +13,8 @@ rows = validation.read_columns(os.path.join(case, "DEM", "post", "velocity.dat")
 if len(rows) < 10:
     validation.fail(f"{case}: DEM/post/velocity.dat has {len(rows)} rows")
 dt = rows[1][0] - rows[0][0]
-reference_tool = os.environ.get("CFDDEM_SETTLING_REFERENCE",
-                                os.path.join(os.path.dirname(__file__), "../../build/tests/settlingReference"))
 # SPEC section 2 bead, section 3 air
-out = subprocess.run([reference_tool, "580e-6", "1556", "1.2", "1.85e-5", "9.81", repr(dt), str(len(rows))],
-                     check=True, capture_output=True, text=True).stdout.split("\n")
+out = validation.reference("settling", "580e-6", "1556", "1.2", "1.85e-5", "9.81", repr(dt), len(rows))
 terminal = float(out[0].split()[1])
 history = {round(float(t) / dt): float(w) for t, w in (line.split() for line in out[1:] if line)}
 

@@ -36,3 +36,47 @@ def read_columns(path, comment="#"):
 def fail(message):
     print(f"VALIDATION error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def internal_field(path):
+    """Cell values of an OpenFOAM ascii volScalarField (a list of floats)."""
+    import re
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if not m:
+        m = re.search(r"internalField\s+uniform\s+(\S+);", text)
+        if m:
+            fail(f"{path}: uniform internalField; cannot tell the cells apart")
+        fail(f"{path}: no ascii internalField")
+    n = int(m.group(1))
+    values = text[m.end():].split(")")[0].split()
+    return [float(v) for v in values[:n]]
+
+
+def latest_time(case):
+    """The latest time folder of a case (not 0)."""
+    import os
+    times = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if t > 0 and os.path.isdir(os.path.join(case, name)):
+            times.append((t, name))
+    if not times:
+        fail(f"{case}: no time folder written")
+    return max(times)[1]
+
+
+def reference(*args):
+    """Output lines of the C++ reference tool (tests/validation/reference.cpp, built by
+    Allwmake into build/tests), which evaluates coupling/core's formulas."""
+    import os
+    import subprocess
+    tool = os.environ.get("CFDDEM_REFERENCE",
+                          os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                       "build", "tests", "reference"))
+    out = subprocess.run([tool] + [str(a) for a in args], check=True, capture_output=True, text=True)
+    return out.stdout.splitlines()

@@ -139,7 +139,7 @@ Foam::demCoupling::demCloud::demCloud
     voidage_(voidageModel::New(dict_, mesh_)),
     coupling_(momentumCoupling::New(dict_)),
     forces_(),
-    search_(mesh_),
+    search_(mesh_, polyMesh::FACE_PLANES),
     procBounds_(Pstream::nProcs()),
     cellOfId_(),
     voidfraction_

@@ -47,33 +47,37 @@ Foam::demCoupling::voidageModels::divided::divided
         positiveCount(dict.subOrEmptyDict("dividedCoeffs"), "nShells"),
         positiveCount(dict.subOrEmptyDict("dividedCoeffs"), "nDirections")
     ),
-    search_(mesh, polyMesh::FACE_PLANES)
+    search_(mesh, polyMesh::FACE_PLANES),
+    inverseFaceArea_(1/mag(mesh.faceAreas()))
 {
     Info<< "    divided voidage: " << label(quadrature_.size())
         << " points per particle" << endl;
 }
 
-bool Foam::demCoupling::voidageModels::divided::sphereInCell
+Foam::scalar Foam::demCoupling::voidageModels::divided::distanceOutside
 (
-    const point& c,
-    const scalar r,
-    const label celli
+    const point& p,
+    const label celli,
+    label& face
 ) const
 {
-    const labelList& faces = mesh_.cells()[celli];
     const vectorField& Sf = mesh_.faceAreas();
     const vectorField& Cf = mesh_.faceCentres();
     const labelList& own = mesh_.faceOwner();
-    for (const label facei : faces)
+    scalar largest = -GREAT;
+    for (const label facei : mesh_.cells()[celli])
     {
-        // outward normal of the cell at this face
-        const vector n = (own[facei] == celli ? 1 : -1)*Sf[facei]/mag(Sf[facei]);
-        if (((Cf[facei] - c) & n) < r)
+        // S_f points out of the owner
+        const scalar d =
+            (own[facei] == celli ? 1 : -1)
+           *((p - Cf[facei]) & Sf[facei])*inverseFaceArea_[facei];
+        if (d > largest)
         {
-            return false;
+            largest = d;
+            face = facei;
         }
     }
-    return true;
+    return largest;
 }
 
 Foam::label Foam::demCoupling::voidageModels::divided::findCell
@@ -82,22 +86,29 @@ Foam::label Foam::demCoupling::voidageModels::divided::findCell
     const label seed
 ) const
 {
-    if (seed >= 0)
+    if (seed < 0)
     {
-        if (mesh_.pointInCell(p, seed, polyMesh::FACE_PLANES))
-        {
-            return seed;
-        }
-        for (const label nbr : mesh_.cellCells()[seed])
-        {
-            if (mesh_.pointInCell(p, nbr, polyMesh::FACE_PLANES))
-            {
-                return nbr;
-            }
-        }
+        // A particle centred on another processor
+        return search_.findCell(p, -1, true);
     }
-    // Beyond the neighbours, or a particle centred on another processor
-    return search_.findCell(p, -1, true);
+    // Across the face the point lies farthest beyond: a few steps on the
+    // hexahedral meshes of beds (a point is at most a radius from its centre)
+    label celli = seed;
+    for (int step = 0; step < 8; step++)
+    {
+        label facei = -1;
+        if (distanceOutside(p, celli, facei) <= 0)
+        {
+            return celli;
+        }
+        if (!mesh_.isInternalFace(facei))
+        {
+            return -1;
+        }
+        const label own = mesh_.faceOwner()[facei];
+        celli = own == celli ? mesh_.faceNeighbour()[facei] : own;
+    }
+    return search_.findCell(p, seed, true);
 }
 
 void Foam::demCoupling::voidageModels::divided::addParticle
@@ -109,13 +120,66 @@ void Foam::demCoupling::voidageModels::divided::addParticle
 ) const
 {
     const scalar volume = 4.0/3.0*constant::mathematical::pi*pow3(radius);
-    if (centreCell >= 0 && sphereInCell(centre, radius, centreCell))
+    if (centreCell >= 0)
     {
-        solidVolume[centreCell] += volume;
-        return;
+        // Which face planes of the centre cell the sphere reaches past. The
+        // sliver beyond a wall is no gas volume: walls count as not reached.
+        const vectorField& Sf = mesh_.faceAreas();
+        const vectorField& Cf = mesh_.faceCentres();
+        const labelList& own = mesh_.faceOwner();
+        const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+        label cutFace = -1;
+        scalar cutDistance = 0;
+        bool severalCuts = false;
+        for (const label facei : mesh_.cells()[centreCell])
+        {
+            const scalar d =
+                (own[facei] == centreCell ? 1 : -1)
+               *((centre - Cf[facei]) & Sf[facei])*inverseFaceArea_[facei];
+            if (d <= -radius)
+            {
+                continue;
+            }
+            if (!mesh_.isInternalFace(facei))
+            {
+                if (!patches[patches.whichPatch(facei)].coupled())
+                {
+                    continue;
+                }
+                // beyond a processor face: the points share it consistently
+                // with the rank on the other side
+                severalCuts = true;
+                break;
+            }
+            if (cutFace >= 0)
+            {
+                severalCuts = true;
+                break;
+            }
+            cutFace = facei;
+            cutDistance = d;
+        }
+        if (cutFace < 0)
+        {
+            solidVolume[centreCell] += volume;
+            return;
+        }
+        if (!severalCuts)
+        {
+            // One plane cuts the sphere: the exact cap goes to the neighbour
+            const scalar beyond = cfddem::sphereCapFraction(-cutDistance/radius);
+            const label nbr =
+                own[cutFace] == centreCell
+              ? mesh_.faceNeighbour()[cutFace]
+              : own[cutFace];
+            solidVolume[centreCell] += (1 - beyond)*volume;
+            solidVolume[nbr] += beyond*volume;
+            return;
+        }
     }
-    // Points outside every local cell belong to another processor (which
-    // received this particle too) or lie beyond a wall the particle overlaps.
+    // Cells' corners, processor faces, or a particle centred on another
+    // processor: the quadrature points. Points beyond the local mesh belong
+    // to another processor (which received this particle too) or to a wall.
     const scalar share = volume*quadrature_.weight();
     for (const auto& u : quadrature_.unitPoints())
     {

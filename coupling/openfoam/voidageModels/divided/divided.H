@@ -6,11 +6,16 @@ Class
 
 Description
     SPEC Eq. 6: each particle's volume shared among the cells it overlaps.
-    alpha_i is the fraction of the particle's quadrature points
-    (cfddem::SphereQuadrature: nShells equal-volume shells x nDirections)
-    that lie in the cell. A sphere wholly inside its centre cell (every face
-    plane at least a radius away) skips the points: most particles, when the
-    cells are a few diameters wide.
+    - A sphere wholly inside its centre cell (every face plane at least a
+      radius away) gives it all its volume.
+    - A sphere cut by one face plane of its cell gives the neighbour across
+      that face the exact cap volume (cfddem::sphereCapFraction).
+    - Otherwise (cell corners, processor faces) alpha_i is the fraction of
+      its quadrature points (cfddem::SphereQuadrature: nShells equal-volume
+      shells x nDirections) that lie in the cell.
+    The sliver of a particle overlapping a wall is not counted as gas. The
+    cap rule assumes the neighbour's side faces continue the cell's (the
+    structured hexahedral meshes of beds).
 
     \verbatim
         voidageModel    divided;
@@ -45,10 +50,15 @@ class divided
 
     const meshSearch search_;
 
-    //- Whether the sphere lies inside the (convex) cell
-    bool sphereInCell(const point& c, const scalar r, const label celli) const;
+    //- 1/|S_f| of every face, for signed distances to face planes
+    const scalarField inverseFaceArea_;
 
-    //- Local cell of point p, searched from cell seed (-1: outside)
+    //- Largest signed distance of p beyond the face planes of (convex)
+    //  celli, <= 0 inside; face is the face of that largest distance
+    scalar distanceOutside(const point& p, const label celli, label& face) const;
+
+    //- Local cell of point p, walked across faces from the cell seed
+    //  (-1: beyond the local mesh: another processor's cells or a wall)
     label findCell(const point& p, const label seed) const;
 
 public:

@@ -1,0 +1,83 @@
+"""V3 and V7 (SPEC section 7) from a run of cases/smallBed (or any case with the
+inletPressure/outletPressure function objects and the coupling log):
+  V3  time-averaged bed pressure drop = (particle weight + gas weight) / cross-section
+  V7  momentum balance between the phases, particle count constant
+With --serial <case>: the same V3 result with mpirun -np N as in serial.
+    bed.py <case> [--from <t>] [--serial <case>] [--tag <name>]
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation  # noqa: E402
+
+G = 9.81
+RHO_GAS = 1.2  # constant/transportProperties (SPEC section 3)
+
+
+def patch_average(case, name):
+    """(times, values, area) of a surfaceFieldValue areaAverage(p) file."""
+    path = os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat")
+    area = None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# Area"):
+                area = float(line.split(":")[1])
+    rows = validation.read_columns(path)
+    return [r[0] for r in rows], [r[1] for r in rows], area
+
+
+def coupling_log(case):
+    path = os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat")
+    return validation.read_columns(path)
+
+
+def mean_pressure_drop(case, t_from):
+    """Mean of rho (p_inlet - p_outlet) over t >= t_from, and the V3 reference."""
+    t, p_in, area = patch_average(case, "inletPressure")
+    _, p_out, _ = patch_average(case, "outletPressure")
+    drops = [RHO_GAS * (a - b) for ti, a, b in zip(t, p_in, p_out) if ti >= t_from]
+    if not drops:
+        validation.fail(f"{case}: no pressure samples after t = {t_from}")
+    log = coupling_log(case)
+    late = [r for r in log if r[0] >= t_from]
+    mass = sum(r[2] for r in late) / len(late)
+    gas_volume = sum(r[3] for r in late) / len(late)
+    reference = (mass * G + RHO_GAS * G * gas_volume) / area
+    return sum(drops) / len(drops), reference, log
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--from", dest="t_from", type=float, default=None,
+                    help="start of the averaging window (default: half the run)")
+    ap.add_argument("--serial", help="a serial run of the same case, for V7's parallel check")
+    ap.add_argument("--tag", default="", help="suffix of the VALIDATION names")
+    args = ap.parse_args()
+
+    log = coupling_log(args.case)
+    t_end = log[-1][0]
+    t_from = args.t_from if args.t_from is not None else 0.5 * t_end
+    drop, reference, log = mean_pressure_drop(args.case, t_from)
+    tag = args.tag
+    validation.report(f"V3_pressure_drop{tag}", drop, reference, 0.05)
+
+    # Momentum: gas taken - gas pending = particles given (N s), columns 4-6, 7-9, 10-12
+    worst = max(r[13] for r in log if any(abs(x) > 0 for x in r[10:13]))
+    given = log[-1][10:13]
+    print(f"# V7: drag impulse given to the particles {given} N s; worst relative imbalance {worst:.3g}")
+    validation.report(f"V7_momentum_balance{tag}", worst, 0.0, 1e-8, rel_error=worst)
+    counts = [r[1] for r in log]
+    lost = max(abs(c - counts[0]) for c in counts)
+    validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
+
+    if args.serial:
+        serial_drop, _, _ = mean_pressure_drop(args.serial, t_from)
+        validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.02)
+    sys.exit(validation.exit_status())
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,56 @@
+"""V4 (SPEC section 7): a packed bed's pressure gradient against Ergun at the measured
+voidage, inside the bed (layers of cells two above the distributor to two below the bed
+surface, away from the interface cells, whose cell-centre gradients mix bed and free gas).
+    ergun.py <case> --U <superficial m/s> --name <label> --tolerance <rel>
+             [--cells-per-layer 6] [--dz 0.0024]
+Reads p and voidfraction of the latest time of a run of cases/smallBed.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation  # noqa: E402
+
+RHO, MU, D = 1.2, 1.85e-5, 580e-6  # SPEC sections 2 and 3
+
+
+def ergun(eps, U):
+    """Ergun (1952) pressure gradient (Pa/m): coupling/core's ergunPressureGradient."""
+    return float(validation.reference("ergun", D, RHO, MU, eps, U)[0])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--U", type=float, required=True)
+    ap.add_argument("--name", required=True)
+    ap.add_argument("--tolerance", type=float, required=True)
+    ap.add_argument("--cells-per-layer", type=int, default=6)
+    ap.add_argument("--dz", type=float, default=0.0024)
+    args = ap.parse_args()
+
+    t = validation.latest_time(args.case)
+    eps = validation.internal_field(os.path.join(args.case, t, "voidfraction"))
+    p = validation.internal_field(os.path.join(args.case, t, "p"))
+    n = args.cells_per_layer
+    layers = len(eps) // n
+    E = [sum(eps[k * n:(k + 1) * n]) / n for k in range(layers)]
+    P = [RHO * sum(p[k * n:(k + 1) * n]) / n for k in range(layers)]
+    bottom = next(k for k in range(layers) if E[k] < 0.6)   # first layer of the bed
+    top = next(k for k in range(bottom, layers) if E[k] > 0.5) - 1  # last full layer
+    k1, k2 = bottom + 1, top - 1
+    if k2 - k1 < 3:
+        validation.fail(f"{args.case}: the bed has too few layers ({bottom}..{top})")
+    gradient = (P[k1] - P[k2]) / (args.dz * (k2 - k1))
+    # the voidage between the two cell centres: half of each end layer
+    mean_eps = (0.5 * E[k1] + sum(E[k1 + 1:k2]) + 0.5 * E[k2]) / (k2 - k1)
+    reference = ergun(mean_eps, args.U)
+    print(f"# V4 {args.name}: layers {k1}..{k2} of the bed {bottom}..{top}, voidage {mean_eps:.4f}, "
+          f"grad p {gradient:.1f} Pa/m, Ergun {reference:.1f} Pa/m")
+    validation.report(f"V4_ergun_{args.name}", gradient, reference, args.tolerance)
+    sys.exit(validation.exit_status())
+
+
+if __name__ == "__main__":
+    main()
