@@ -96,6 +96,8 @@ add_test(NAME openfoam.drag_model_misspelt_key
          COMMAND ${OPENFOAM_TESTS}/run --expect-fatal "FATAL IO ERROR"
                  --expect-fatal "Entry 'dragModel' not found in dictionary .*misspeltKey"
                  dragModelSelection ${DRAG_DICTS}/misspeltKey)
+add_test(NAME openfoam.voidage_models_against_exact_volumes
+         COMMAND bash -c "cd ${OPENFOAM_TESTS}/voidageModels/case && blockMesh > log.blockMesh && ${OPENFOAM_TESTS}/run testVoidageModels")
 
 # --- cfdDemFoam: bad input stops before time stepping, naming file, key and value ---------
 function(bad_input name mutation)

@@ -25,6 +25,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "fvcReconstruct.H"
 #include "pimpleControl.H"
 #include "demCloud.H"
 #include "runProgress.H"

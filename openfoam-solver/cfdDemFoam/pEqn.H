@@ -34,5 +34,5 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
-U = HbyA - rAU*pressureWeight*fvc::grad(p);
+U = fvc::reconstruct(phi)/voidfraction;
 U.correctBoundaryConditions();

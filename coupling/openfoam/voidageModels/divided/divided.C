@@ -23,7 +23,7 @@ namespace
 
 int positiveCount(const Foam::dictionary& coeffs, const Foam::word& key)
 {
-    const Foam::label n = coeffs.getOrDefault<Foam::label>(key, key == "nShells" ? 3 : 10);
+    const Foam::label n = coeffs.getOrDefault<Foam::label>(key, key == "nShells" ? 4 : 16);
     if (n < 1)
     {
         FatalIOErrorInFunction(coeffs)

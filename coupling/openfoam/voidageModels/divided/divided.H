@@ -21,8 +21,8 @@ Description
         voidageModel    divided;
         dividedCoeffs
         {
-            nShells      3;     // optional, default 3
-            nDirections  10;    // optional, default 10 (30 points)
+            nShells      4;     // optional, default 4
+            nDirections  16;    // optional, default 16 (64 points)
         }
     \endverbatim
 
