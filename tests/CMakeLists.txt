@@ -96,8 +96,9 @@ add_test(NAME openfoam.drag_model_misspelt_key
          COMMAND ${OPENFOAM_TESTS}/run --expect-fatal "FATAL IO ERROR"
                  --expect-fatal "Entry 'dragModel' not found in dictionary .*misspeltKey"
                  dragModelSelection ${DRAG_DICTS}/misspeltKey)
+set(VOIDAGE_CASE ${CMAKE_CURRENT_BINARY_DIR}/voidageModelsCase)
 add_test(NAME openfoam.voidage_models_against_exact_volumes
-         COMMAND bash -c "cd ${OPENFOAM_TESTS}/voidageModels/case && blockMesh > log.blockMesh && ${OPENFOAM_TESTS}/run testVoidageModels")
+         COMMAND bash -c "rm -rf ${VOIDAGE_CASE} && cp -r ${OPENFOAM_TESTS}/voidageModels/case ${VOIDAGE_CASE} && ${OPENFOAM_TESTS}/run blockMesh -case ${VOIDAGE_CASE} > ${VOIDAGE_CASE}/log.blockMesh && ${OPENFOAM_TESTS}/run testVoidageModels -case ${VOIDAGE_CASE}")
 
 # --- cfdDemFoam: bad input stops before time stepping, naming file, key and value ---------
 function(bad_input name mutation)

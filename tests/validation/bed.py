@@ -2,8 +2,9 @@
 inletPressure/outletPressure function objects and the coupling log):
   V3  time-averaged bed pressure drop = (particle weight + gas weight) / cross-section
   V7  momentum balance between the phases, particle count constant
-With --serial <case>: the same V3 result with mpirun -np N as in serial.
-    bed.py <case> [--from <t>] [--serial <case>] [--tag <name>]
+With --serial <case>: the same physics with mpirun -np N as in serial (the pressure drop
+step by step while the bed is packed, and V3's mean within V3's tolerance).
+    bed.py <case> [--from <t>] [--serial <case>] [--tag <name>] [--no-v3]
 """
 import argparse
 import os
@@ -55,14 +56,16 @@ def main():
                     help="start of the averaging window (default: half the run)")
     ap.add_argument("--serial", help="a serial run of the same case, for V7's parallel check")
     ap.add_argument("--tag", default="", help="suffix of the VALIDATION names")
+    ap.add_argument("--no-v3", action="store_true", help="V7's checks only, not V3's")
     args = ap.parse_args()
 
     log = coupling_log(args.case)
     t_end = log[-1][0]
     t_from = args.t_from if args.t_from is not None else 0.5 * t_end
-    drop, reference, log = mean_pressure_drop(args.case, t_from)
     tag = args.tag
-    validation.report(f"V3_pressure_drop{tag}", drop, reference, 0.05)
+    if not args.no_v3:
+        drop, reference, _ = mean_pressure_drop(args.case, t_from)
+        validation.report(f"V3_pressure_drop{tag}", drop, reference, 0.05)
 
     # Momentum: gas taken - gas pending = particles given (N s), columns 4-6, 7-9, 10-12
     worst = max(r[13] for r in log if any(abs(x) > 0 for x in r[10:13]))
@@ -74,8 +77,19 @@ def main():
     validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
 
     if args.serial:
+        # the same physics: the pressure drop step by step over the first 12 steps, before
+        # granular chaos amplifies round-off (the parallel DIC preconditioner differs from
+        # the serial one at relTol 0.01: about 1e-6 seen), then V3's mean, within V3's tolerance
+        t_a, p_a, _ = patch_average(args.case, "inletPressure")
+        t_b, p_b, _ = patch_average(args.serial, "inletPressure")
+        early = [abs(a - b) / abs(b) for ta, a, tb, b in zip(t_a, p_a, t_b, p_b)
+                 if abs(ta - tb) < 1e-12 and ta <= 0.0006]
+        if not early:
+            validation.fail("no common pressure samples before t = 0.0006 s")
+        validation.report(f"V7_parallel_early_pressure_drop{tag}", max(early), 0.0, 1e-5, rel_error=max(early))
+        drop, _, _ = mean_pressure_drop(args.case, t_from)
         serial_drop, _, _ = mean_pressure_drop(args.serial, t_from)
-        validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.02)
+        validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.05)
     sys.exit(validation.exit_status())
 
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dragModel.H"
+#include "selectModel.H"
 
 Foam::autoPtr<Foam::demCoupling::dragModel> Foam::demCoupling::dragModel::New
 (
@@ -10,22 +11,13 @@ Foam::autoPtr<Foam::demCoupling::dragModel> Foam::demCoupling::dragModel::New
     const cfddem::drag::Fluid& fluid
 )
 {
-    const word modelType(dict.get<word>("dragModel"));
-
-    Info<< "Selecting drag model " << modelType << endl;
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "dragModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<dragModel>(cstrIter()(dict, fluid));
+    return selectModel<dragModel>
+    (
+        dict,
+        "dragModel",
+        dict.get<word>("dragModel"),
+        *dictionaryConstructorTablePtr_,
+        dict,
+        fluid
+    );
 }

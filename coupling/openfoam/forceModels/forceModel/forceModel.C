@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "forceModel.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -16,20 +17,12 @@ namespace demCoupling
 Foam::autoPtr<Foam::demCoupling::forceModel>
 Foam::demCoupling::forceModel::New(const dictionary& dict, const word& name)
 {
-    Info<< "Selecting force model " << name << endl;
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "forceModels",
-            name,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<forceModel>(cstrIter()(dict));
+    return selectModel<forceModel>
+    (
+        dict,
+        "forceModels",
+        name,
+        *dictionaryConstructorTablePtr_,
+        dict
+    );
 }

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "momentumCoupling.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -16,22 +17,12 @@ namespace demCoupling
 Foam::autoPtr<Foam::demCoupling::momentumCoupling>
 Foam::demCoupling::momentumCoupling::New(const dictionary& dict)
 {
-    const word modelType(dict.get<word>("momentumCoupling"));
-
-    Info<< "Selecting momentum coupling " << modelType << endl;
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "momentumCoupling",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<momentumCoupling>(cstrIter()(dict));
+    return selectModel<momentumCoupling>
+    (
+        dict,
+        "momentumCoupling",
+        dict.get<word>("momentumCoupling"),
+        *dictionaryConstructorTablePtr_,
+        dict
+    );
 }

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "voidageModel.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -29,22 +30,13 @@ Foam::demCoupling::voidageModel::New
     const fvMesh& mesh
 )
 {
-    const word modelType(dict.get<word>("voidageModel"));
-
-    Info<< "Selecting voidage model " << modelType << endl;
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "voidageModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<voidageModel>(cstrIter()(dict, mesh));
+    return selectModel<voidageModel>
+    (
+        dict,
+        "voidageModel",
+        dict.get<word>("voidageModel"),
+        *dictionaryConstructorTablePtr_,
+        dict,
+        mesh
+    );
 }
