@@ -1,13 +1,9 @@
 // Pressure equation of the volume-averaged continuity, d(eps)/dt + div(eps U) = 0,
-// with U = HbyA - rAU w grad p (w = eps in model A, 1 in B), so that the face
-// flux eps_f U_f . S = eps_f HbyA_f . S - eps_f w_f rAU_f grad(p)_f . S.
+// with U = HbyA - rAU grad p, so that the face flux
+// eps_f U_f . S = eps_f HbyA_f . S - eps_f rAU_f grad(p)_f . S.
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
-surfaceScalarField Dp
-(
-    "Dp",
-    voidfractionf*fvc::interpolate(pressureWeight)*fvc::interpolate(rAU)
-);
+surfaceScalarField Dp("Dp", voidfractionf*fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA("phiHbyA", voidfractionf*fvc::flux(HbyA));
 
@@ -34,5 +30,8 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
+// The cell velocity that carries the cell's fluxes: where the drag dominates
+// and the voidage jumps (the cells above the distributor, bubble edges),
+// HbyA - rAU grad p of the collocated solve drifts from phi/eps by tens of %.
 U = fvc::reconstruct(phi)/voidfraction;
 U.correctBoundaryConditions();

@@ -42,5 +42,11 @@ Foam::demCoupling::couplingFields::couplingFields(const fvMesh& mesh)
         fieldIO(mesh, "pendingDrag"),
         mesh,
         dimensionedVector(dimAcceleration, Zero)
+    ),
+    stressForce
+    (
+        fieldIO(mesh, "stressForce"),
+        mesh,
+        dimensionedVector(dimAcceleration, Zero)
     )
 {}

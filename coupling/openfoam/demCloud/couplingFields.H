@@ -14,6 +14,8 @@ Description
                        DEM gave particle i in the interval just run   [m/s^2]
         pendingDrag    the drag the gas took in its previous step and
                        the DEM delivers in the next interval          [m/s^2]
+        stressForce    sum_i of the gas-stress forces on the particles
+                       (-V_p grad p, viscous) / (rho V_c)             [m/s^2]
 
 \*---------------------------------------------------------------------------*/
 
@@ -34,6 +36,7 @@ struct couplingFields
     volVectorField explicitDrag;
     volVectorField deliveredDrag;
     volVectorField pendingDrag;
+    volVectorField stressForce;
 
     explicit couplingFields(const fvMesh& mesh);
 };

@@ -426,6 +426,7 @@ void Foam::demCoupling::demCloud::computeForces
     const label nCells = mesh_.nCells();
     scalarField Ksum(nCells, Zero);
     vectorField KvSum(nCells, Zero), dragSum(nCells, Zero), Jsum(nCells, Zero);
+    vectorField stressSum(nCells, Zero);
     List<DynamicList<scalar>> replies(Pstream::nProcs());
     forAll(visitorCell_, k)
     {
@@ -455,6 +456,7 @@ void Foam::demCoupling::demCloud::computeForces
         KvSum[c] += K*v;
         dragSum[c] += K*(u - v);
         Jsum[c] += vec(rec + J);
+        stressSum[c] += fStress;
 
         DynamicList<scalar>& s = replies[visitorOrigin_[k]];
         s.append(rec[INDEX]);
@@ -475,10 +477,12 @@ void Foam::demCoupling::demCloud::computeForces
     }
     fields_.explicitDrag.primitiveFieldRef() = dragSum/rhoV;
     fields_.deliveredDrag.primitiveFieldRef() = Jsum/(rhoV*interval);
+    fields_.stressForce.primitiveFieldRef() = stressSum/rhoV;
     fields_.Ksl.correctBoundaryConditions();
     fields_.Us.correctBoundaryConditions();
     fields_.explicitDrag.correctBoundaryConditions();
     fields_.deliveredDrag.correctBoundaryConditions();
+    fields_.stressForce.correctBoundaryConditions();
     time_.forces += secondsSince(t0);
 
     t0 = steadyClock::now();
@@ -540,12 +544,12 @@ void Foam::demCoupling::demCloud::evolve
     computeForces(U, p, true);
 }
 
-Foam::tmp<Foam::fvVectorMatrix> Foam::demCoupling::demCloud::dragSource
+Foam::tmp<Foam::fvVectorMatrix> Foam::demCoupling::demCloud::momentumSource
 (
     volVectorField& U
 ) const
 {
-    return coupling_->gasSource(fields_, U);
+    return coupling_->gasSource(fields_, U) - fields_.stressForce;
 }
 
 void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)
@@ -558,21 +562,6 @@ void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)
     gasPending_ = gSum(rhoVdt*pending().primitiveField());
     fields_.pendingDrag = pending();
     writeLog();
-}
-
-Foam::tmp<Foam::volScalarField>
-Foam::demCoupling::demCloud::pressureWeight() const
-{
-    if (modelA_)
-    {
-        return tmp<volScalarField>::New("pressureWeight", voidfraction_);
-    }
-    return volScalarField::New
-    (
-        "pressureWeight",
-        mesh_,
-        dimensionedScalar("one", dimless, 1)
-    );
 }
 
 Foam::scalar Foam::demCoupling::demCloud::momentumImbalance() const

@@ -143,19 +143,18 @@ public:
     //- One coupling interval: DEM steps, exchange, voidage, forces
     void evolve(const volVectorField& U, const volScalarField& p);
 
-    //- The drag source of the gas momentum equation (per unit density)
-    tmp<fvVectorMatrix> dragSource(volVectorField& U) const;
+    //- The particles' source in the gas momentum equation (per unit
+    //  density): the drag of the momentum coupling model and the reaction
+    //  of the gas-stress forces on the particles
+    tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
 
     //- After the gas solve: account the momentum exchanged this step
     void gasSolved(const volVectorField& U);
 
     const volScalarField& voidfraction() const { return voidfraction_; }
 
-    //- Model A (gas feels -eps grad p) or B (gas feels -grad p)
+    //- Model A (particles feel -V_p grad p) or B (the drag divided by eps)
     bool modelA() const { return modelA_; }
-
-    //- w of the gas pressure term -w grad p: eps in model A, 1 in model B
-    tmp<volScalarField> pressureWeight() const;
 
     label demStepsPerCfdStep() const { return demStepsPerCfdStep_; }
 
