@@ -17,8 +17,8 @@ Description
     with the particles per rank. The rank holding the cell of a particle's
     centre computes its forces (SPEC section 4, Feng et al.).
 
-    Read from constant/couplingProperties (an annotated example is in
-    cases/.../constant/couplingProperties):
+    Read from constant/couplingProperties (the annotated reference is
+    cases/smallBed/constant/couplingProperties):
     \verbatim
         demInput          "DEM/in.bed";   // LIGGGHTS input, case-relative
         modelType         A;              // A (default) or B, SPEC section 3

@@ -11,7 +11,7 @@ Description
     Selected in constant/couplingProperties:
     \verbatim
         voidageModel    divided;    // or centre
-        dividedCoeffs   { nShells 3; nDirections 10; }
+        dividedCoeffs   { nShells 4; nDirections 16; }
     \endverbatim
 
     A model is called for every particle whose sphere may reach a local cell,
