@@ -1,11 +1,30 @@
-// Pressure equation of the volume-averaged continuity, d(eps)/dt + div(eps U) = 0,
-// with U = HbyA - rAU grad p, so that the face flux
-// eps_f U_f . S = eps_f HbyA_f . S - eps_f rAU_f grad(p)_f . S.
-volScalarField rAU(1.0/UEqn.A());
-surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
-surfaceScalarField Dp("Dp", voidfractionf*fvc::interpolate(rAU));
-volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
-surfaceScalarField phiHbyA("phiHbyA", voidfractionf*fvc::flux(HbyA));
+// Pressure equation of the volume-averaged continuity, d(eps)/dt + div(eps U) = 0.
+// The momentum equation A U = H + F - grad p, written for the superficial velocity
+// eps U, (A/eps) (eps U) = H + F - grad p, is taken at the faces with A/eps, H and
+// the explicit forces F each interpolated there:
+//     phi = [H_f . S + F_f . S - snGrad(p) |S|] / (A/eps)_f.
+// Interpolating A/eps (not eps/A): where the drag and the voidage jump between
+// neighbouring cells (bubble edges, the bed surface) the face resists as the mean
+// of the drag the particles of those cells get, not as the much smaller harmonic
+// mean (which let the bed's pressure drop fall about 8 % below its weight).
+const surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
+const surfaceScalarField Dp("Dp", 1.0/fvc::interpolate(UEqn.A()/voidfraction));
+surfaceScalarField phiHbyA
+(
+    "phiHbyA",
+    Dp*((fvc::interpolate(UEqn.H()) + fvc::interpolate(bodyForce)) & mesh.Sf())
+);
+// Where the pressure does not fix the flux (inlet, walls, slip planes) it is the
+// boundary's own eps_b U_b . S.
+forAll(phiHbyA.boundaryField(), patchi)
+{
+    if (!p.boundaryField()[patchi].fixesValue() && !p.boundaryField()[patchi].coupled())
+    {
+        phiHbyA.boundaryFieldRef()[patchi] =
+            voidfraction.boundaryField()[patchi]
+           *(U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi]);
+    }
+}
 
 // fixedFluxPressure patches (the distributor) get the gradient that gives
 // their flux U_b . S; it is the volume-averaged flux where eps_b = 1 there.

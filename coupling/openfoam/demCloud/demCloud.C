@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
-#include "fvMatrices.H"
 #include "mathematicalConstants.H"
 #include "PstreamBuffers.H"
 #include "OSspecific.H"
@@ -544,12 +543,14 @@ void Foam::demCoupling::demCloud::evolve
     computeForces(U, p, true);
 }
 
-Foam::tmp<Foam::fvVectorMatrix> Foam::demCoupling::demCloud::momentumSource
-(
-    volVectorField& U
-) const
+Foam::tmp<Foam::volScalarField> Foam::demCoupling::demCloud::implicitDrag() const
 {
-    return coupling_->gasSource(fields_, U) - fields_.stressForce;
+    return coupling_->implicitCoefficient(fields_);
+}
+
+Foam::tmp<Foam::volVectorField> Foam::demCoupling::demCloud::explicitForce() const
+{
+    return coupling_->explicitForce(fields_) - fields_.stressForce;
 }
 
 void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)

@@ -40,7 +40,6 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "volFields.H"
-#include "fvMatricesFwd.H"
 #include "Map.H"
 #include "OFstream.H"
 #include "PtrList.H"
@@ -143,10 +142,11 @@ public:
     //- One coupling interval: DEM steps, exchange, voidage, forces
     void evolve(const volVectorField& U, const volScalarField& p);
 
-    //- The particles' source in the gas momentum equation (per unit
-    //  density): the drag of the momentum coupling model and the reaction
-    //  of the gas-stress forces on the particles
-    tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
+    //- The particles' force on the gas (per unit density) is
+    //  -implicitDrag() U + explicitForce(): the drag of the momentum
+    //  coupling model and the reaction of the gas-stress forces on them
+    tmp<volScalarField> implicitDrag() const;
+    tmp<volVectorField> explicitForce() const;
 
     //- After the gas solve: account the momentum exchanged this step
     void gasSolved(const volVectorField& U);

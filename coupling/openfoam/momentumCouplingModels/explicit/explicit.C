@@ -4,7 +4,6 @@
 
 #include "explicit.H"
 #include "addToRunTimeSelectionTable.H"
-#include "fvMatrices.H"
 
 namespace Foam
 {
@@ -18,16 +17,27 @@ namespace momentumCouplings
 }
 }
 
-Foam::tmp<Foam::fvVectorMatrix>
-Foam::demCoupling::momentumCouplings::explicitDrag::gasSource
+Foam::tmp<Foam::volScalarField>
+Foam::demCoupling::momentumCouplings::explicitDrag::implicitCoefficient
 (
-    const couplingFields& f,
-    volVectorField& U
+    const couplingFields& f
 ) const
 {
-    tmp<fvVectorMatrix> tEqn(new fvVectorMatrix(U, U.dimensions()*dimVolume/dimTime));
-    tEqn.ref() -= f.explicitDrag;
-    return tEqn;
+    return volScalarField::New
+    (
+        "implicitDrag",
+        f.Ksl.mesh(),
+        dimensionedScalar(f.Ksl.dimensions(), Zero)
+    );
+}
+
+Foam::tmp<Foam::volVectorField>
+Foam::demCoupling::momentumCouplings::explicitDrag::explicitForce
+(
+    const couplingFields& f
+) const
+{
+    return -f.explicitDrag;
 }
 
 Foam::tmp<Foam::volVectorField>

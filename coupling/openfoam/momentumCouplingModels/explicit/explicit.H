@@ -53,10 +53,14 @@ public:
         demExplicit = K*(u - v);
     }
 
-    tmp<fvVectorMatrix> gasSource
+    tmp<volScalarField> implicitCoefficient
     (
-        const couplingFields& fields,
-        volVectorField& U
+        const couplingFields& fields
+    ) const override;
+
+    tmp<volVectorField> explicitForce
+    (
+        const couplingFields& fields
     ) const override;
 
     tmp<volVectorField> gasTaken

@@ -4,8 +4,6 @@
 
 #include "implicit.H"
 #include "addToRunTimeSelectionTable.H"
-#include "fvMatrices.H"
-#include "fvmSup.H"
 
 namespace Foam
 {
@@ -19,17 +17,22 @@ namespace momentumCouplings
 }
 }
 
-Foam::tmp<Foam::fvVectorMatrix>
-Foam::demCoupling::momentumCouplings::implicit::gasSource
+Foam::tmp<Foam::volScalarField>
+Foam::demCoupling::momentumCouplings::implicit::implicitCoefficient
 (
-    const couplingFields& f,
-    volVectorField& U
+    const couplingFields& f
 ) const
 {
-    return
-        fvm::Sp(-f.Ksl, U)
-      + f.Ksl*f.Us
-      - (f.deliveredDrag - f.pendingDrag);
+    return tmp<volScalarField>::New("implicitDrag", f.Ksl);
+}
+
+Foam::tmp<Foam::volVectorField>
+Foam::demCoupling::momentumCouplings::implicit::explicitForce
+(
+    const couplingFields& f
+) const
+{
+    return f.Ksl*f.Us - (f.deliveredDrag - f.pendingDrag);
 }
 
 Foam::tmp<Foam::volVectorField>

@@ -56,10 +56,14 @@ public:
         demExplicit = Zero;
     }
 
-    tmp<fvVectorMatrix> gasSource
+    tmp<volScalarField> implicitCoefficient
     (
-        const couplingFields& fields,
-        volVectorField& U
+        const couplingFields& fields
+    ) const override;
+
+    tmp<volVectorField> explicitForce
+    (
+        const couplingFields& fields
     ) const override;
 
     tmp<volVectorField> gasTaken

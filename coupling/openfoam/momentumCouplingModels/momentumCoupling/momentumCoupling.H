@@ -26,7 +26,6 @@ SourceFiles
 #define demCoupling_momentumCoupling_H
 
 #include "couplingFields.H"
-#include "fvMatricesFwd.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -70,11 +69,17 @@ public:
         vector& demExplicit
     ) const = 0;
 
-    //- The drag source of the gas momentum equation (per unit density)
-    virtual tmp<fvVectorMatrix> gasSource
+    //- The drag on the gas (per unit density) is -c U + f: the implicit
+    //  coefficient c [1/s] ...
+    virtual tmp<volScalarField> implicitCoefficient
     (
-        const couplingFields& fields,
-        volVectorField& U
+        const couplingFields& fields
+    ) const = 0;
+
+    //- ... and the explicit part f [m/s^2]
+    virtual tmp<volVectorField> explicitForce
+    (
+        const couplingFields& fields
     ) const = 0;
 
     //- After the gas solve: the drag the gas gave up in this step [m/s^2]

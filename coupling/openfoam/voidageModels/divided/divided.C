@@ -120,67 +120,91 @@ void Foam::demCoupling::voidageModels::divided::addParticle
 ) const
 {
     const scalar volume = 4.0/3.0*constant::mathematical::pi*pow3(radius);
+    const scalar share = volume*quadrature_.weight();
     if (centreCell >= 0)
     {
-        // Which face planes of the centre cell the sphere reaches past. The
-        // sliver beyond a wall is no gas volume: walls count as not reached.
+        // The internal face planes of the centre cell the sphere reaches past.
+        // The sliver beyond a wall is no gas volume: walls count as not reached.
         const vectorField& Sf = mesh_.faceAreas();
         const vectorField& Cf = mesh_.faceCentres();
         const labelList& own = mesh_.faceOwner();
+        const labelList& nei = mesh_.faceNeighbour();
         const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-        label cutFace = -1;
-        scalar cutDistance = 0;
-        bool severalCuts = false;
-        for (const label facei : mesh_.cells()[centreCell])
+        const labelList& faces = mesh_.cells()[centreCell];
+        constexpr int maxCuts = 6;
+        FixedList<vector, maxCuts> normal;     // unit, out of the centre cell
+        FixedList<scalar, maxCuts> distance;   // of the centre beyond the plane
+        FixedList<label, maxCuts> beyondCell;  // the neighbour across it
+        int nCuts = 0;
+        bool processorFace = false;
+        for (const label facei : faces)
         {
-            const scalar d =
-                (own[facei] == centreCell ? 1 : -1)
-               *((centre - Cf[facei]) & Sf[facei])*inverseFaceArea_[facei];
+            const vector n = (own[facei] == centreCell ? 1 : -1)*Sf[facei]*inverseFaceArea_[facei];
+            const scalar d = (centre - Cf[facei]) & n;
             if (d <= -radius)
             {
                 continue;
             }
             if (!mesh_.isInternalFace(facei))
             {
-                if (!patches[patches.whichPatch(facei)].coupled())
-                {
-                    continue;
-                }
-                // beyond a processor face: the points share it consistently
-                // with the rank on the other side
-                severalCuts = true;
-                break;
+                // beyond a processor face the points share the particle
+                // consistently with the rank on the other side
+                processorFace = processorFace || patches[patches.whichPatch(facei)].coupled();
+                continue;
             }
-            if (cutFace >= 0)
+            if (nCuts < maxCuts)
             {
-                severalCuts = true;
-                break;
+                normal[nCuts] = n;
+                distance[nCuts] = d;
+                beyondCell[nCuts] = own[facei] == centreCell ? nei[facei] : own[facei];
+                nCuts++;
             }
-            cutFace = facei;
-            cutDistance = d;
         }
-        if (cutFace < 0)
+        if (!processorFace)
         {
-            solidVolume[centreCell] += volume;
-            return;
-        }
-        if (!severalCuts)
-        {
-            // One plane cuts the sphere: the exact cap goes to the neighbour
-            const scalar beyond = cfddem::sphereCapFraction(-cutDistance/radius);
-            const label nbr =
-                own[cutFace] == centreCell
-              ? mesh_.faceNeighbour()[cutFace]
-              : own[cutFace];
-            solidVolume[centreCell] += (1 - beyond)*volume;
-            solidVolume[nbr] += beyond*volume;
+            if (nCuts == 0)
+            {
+                solidVolume[centreCell] += volume;
+                return;
+            }
+            if (nCuts == 1)
+            {
+                // One plane cuts the sphere: the exact cap goes to the neighbour
+                const scalar beyond = cfddem::sphereCapFraction(-distance[0]/radius);
+                solidVolume[centreCell] += (1 - beyond)*volume;
+                solidVolume[beyondCell[0]] += beyond*volume;
+                return;
+            }
+            // A cell edge or corner: each quadrature point against the cutting
+            // planes only; past one it is in that neighbour, past several in a
+            // diagonal neighbour found by walking from the first.
+            for (const auto& u : quadrature_.unitPoints())
+            {
+                const vector offset(radius*vector(u[0], u[1], u[2]));
+                int first = -1, nBeyond = 0;
+                for (int k = 0; k < nCuts; k++)
+                {
+                    if (distance[k] + (offset & normal[k]) > 0)
+                    {
+                        if (first < 0) first = k;
+                        nBeyond++;
+                    }
+                }
+                const label celli =
+                    nBeyond == 0 ? centreCell
+                  : nBeyond == 1 ? beyondCell[first]
+                  : findCell(centre + offset, beyondCell[first]);
+                if (celli >= 0)
+                {
+                    solidVolume[celli] += share;
+                }
+            }
             return;
         }
     }
-    // Cells' corners, processor faces, or a particle centred on another
-    // processor: the quadrature points. Points beyond the local mesh belong
-    // to another processor (which received this particle too) or to a wall.
-    const scalar share = volume*quadrature_.weight();
+    // Processor faces, or a particle centred on another processor: each
+    // quadrature point located in the local mesh. Points beyond it belong to
+    // another processor (which received this particle too) or to a wall.
     for (const auto& u : quadrature_.unitPoints())
     {
         const point p = centre + radius*vector(u[0], u[1], u[2]);
