@@ -7,7 +7,6 @@
 // neighbouring cells (bubble edges, the bed surface) the face resists as the mean
 // of the drag the particles of those cells get, not as the much smaller harmonic
 // mean (which let the bed's pressure drop fall about 8 % below its weight).
-const surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
 const surfaceScalarField Dp("Dp", 1.0/fvc::interpolate(UEqn.A()/voidfraction));
 surfaceScalarField phiHbyA
 (
