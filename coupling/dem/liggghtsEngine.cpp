@@ -5,20 +5,16 @@
 #include "atom.h"
 #include "fix.h"
 #include "fix_cfd_drag_implicit.h"
-#include "fix_gravity.h"
 #include "fix_property_global.h"
-#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
-#include "pair.h"
 #include "update.h"
 
 #include <unistd.h>
 
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 namespace cfddem {
@@ -119,17 +115,6 @@ DemEngine::~DemEngine()
 
 const std::string& DemEngine::inputScript() const { return impl_->script; }
 double DemEngine::timestep() const { return impl_->lmp->update->dt; }
-long long DemEngine::timestepIndex() const { return impl_->lmp->update->ntimestep; }
-
-double DemEngine::gravity(double g[3]) const
-{
-    g[0] = g[1] = g[2] = 0.0;
-    auto* modify = impl_->lmp->modify;
-    auto* fg = static_cast<LAMMPS_NS::FixGravity*>(modify->find_fix_style("gravity", 0));
-    if (!fg) return 0.0;
-    fg->get_gravity(g);
-    return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-}
 
 double DemEngine::contactTime() const
 {
@@ -191,12 +176,6 @@ void DemEngine::resetFluidImpulse()
 {
     double** J = impl_->fluid->fluidImpulse();
     for (int i = 0; i < nLocal(); i++) J[i][0] = J[i][1] = J[i][2] = 0.0;
-}
-
-void DemEngine::command(const std::string& line)
-{
-    WorkingDirectory inDem(directoryOf(impl_->script));
-    impl_->lmp->input->one(line.c_str());
 }
 
 } // namespace cfddem

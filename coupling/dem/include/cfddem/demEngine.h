@@ -37,8 +37,6 @@ public:
 
     const std::string& inputScript() const;
     double timestep() const;          // s
-    long long timestepIndex() const;  // LIGGGHTS' step counter
-    double gravity(double g[3]) const; // from `fix gravity`; returns |g| (0 without one)
 
     // Shortest contact time of the input's spring model (SPEC section 2: linear spring
     // k_n, t_c = pi sqrt(m_eff / k_n), m_eff = m/2 of the lightest particle present).
@@ -62,9 +60,6 @@ public:
     // Drag impulse (N s) fix cfd/drag/implicit gave particle i since the last reset.
     const double* fluidImpulse(int i) const;
     void resetFluidImpulse();
-
-    // Runs one LIGGGHTS command (e.g. "write_restart DEM/restart.bed").
-    void command(const std::string& line);
 
 private:
     struct Impl;

@@ -54,6 +54,18 @@ Foam::demCoupling::voidageModels::divided::divided
         << " points per particle" << endl;
 }
 
+Foam::vector Foam::demCoupling::voidageModels::divided::outwardNormal
+(
+    const label facei,
+    const label celli
+) const
+{
+    // S_f points out of the owner
+    return
+        (mesh_.faceOwner()[facei] == celli ? 1 : -1)
+       *mesh_.faceAreas()[facei]*inverseFaceArea_[facei];
+}
+
 Foam::scalar Foam::demCoupling::voidageModels::divided::distanceOutside
 (
     const point& p,
@@ -61,16 +73,11 @@ Foam::scalar Foam::demCoupling::voidageModels::divided::distanceOutside
     label& face
 ) const
 {
-    const vectorField& Sf = mesh_.faceAreas();
     const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
     scalar largest = -GREAT;
     for (const label facei : mesh_.cells()[celli])
     {
-        // S_f points out of the owner
-        const scalar d =
-            (own[facei] == celli ? 1 : -1)
-           *((p - Cf[facei]) & Sf[facei])*inverseFaceArea_[facei];
+        const scalar d = (p - Cf[facei]) & outwardNormal(facei, celli);
         if (d > largest)
         {
             largest = d;
@@ -125,7 +132,6 @@ void Foam::demCoupling::voidageModels::divided::addParticle
     {
         // The internal face planes of the centre cell the sphere reaches past.
         // The sliver beyond a wall is no gas volume: walls count as not reached.
-        const vectorField& Sf = mesh_.faceAreas();
         const vectorField& Cf = mesh_.faceCentres();
         const labelList& own = mesh_.faceOwner();
         const labelList& nei = mesh_.faceNeighbour();
@@ -139,7 +145,7 @@ void Foam::demCoupling::voidageModels::divided::addParticle
         bool processorFace = false;
         for (const label facei : faces)
         {
-            const vector n = (own[facei] == centreCell ? 1 : -1)*Sf[facei]*inverseFaceArea_[facei];
+            const vector n = outwardNormal(facei, centreCell);
             const scalar d = (centre - Cf[facei]) & n;
             if (d <= -radius)
             {

@@ -53,6 +53,9 @@ class divided
     //- 1/|S_f| of every face, for signed distances to face planes
     const scalarField inverseFaceArea_;
 
+    //- Unit normal of face facei out of cell celli
+    vector outwardNormal(const label facei, const label celli) const;
+
     //- Largest signed distance of p beyond the face planes of (convex)
     //  celli, <= 0 inside; face is the face of that largest distance
     scalar distanceOutside(const point& p, const label celli, label& face) const;
