@@ -80,6 +80,19 @@ if(LIGGGHTS_INCLUDE)
   endforeach()
 endif()
 
+# --- the run's HDF5 file (coupling/hdf5), with 1 and 2 MPI ranks -------------------------
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5_MPI REQUIRED IMPORTED_TARGET hdf5-openmpi)
+add_executable(runFileTest hdf5/runFileTest.cpp ../coupling/hdf5/runFile.cpp)
+target_include_directories(runFileTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/hdf5/include)
+target_compile_options(runFileTest PRIVATE -Wall -Wextra)
+target_link_libraries(runFileTest GTest::gtest MPI::MPI_CXX PkgConfig::HDF5_MPI)
+foreach(np 1 2)
+  add_test(NAME hdf5.run_file_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:runFileTest>)
+endforeach()
+
 # --- OpenFOAM side of the coupling: run-time selection from couplingProperties --------
 set(OPENFOAM_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
 set(DRAG_DICTS ${OPENFOAM_TESTS}/dragModelSelection/dicts)
@@ -122,6 +135,18 @@ bad_input(liggghts_error_surfaces liggghtsError
   --expect-fatal "LIGGGHTS ERROR: Invalid fix style: .no/such/style.")
 bad_input(liggghts_error_parallel_no_hang liggghtsErrorParallel
   --expect-fatal "LIGGGHTS ERROR: Invalid fix style: .no/such/style.")
+bad_input(output_unknown_patch unknownPatch
+  --expect-fatal "inletPatch is bottomm. the mesh has no such patch" --expect-fatal "file: .*couplingProperties")
+bad_input(output_probe_outside_mesh probeOutside
+  --expect-fatal "probeLocation \\(0.5 0.5 9\\) is outside the mesh")
 bad_input(small_cells_warn smallCells
   --expect-output "21600 cells are smaller than 3 particle diameters"
   --expect-output "^End")
+add_subdirectory(analysis)
+
+# --- cases/bubblingBed end to end: prepare, run, HDF5, analyse, plot; a study and its resume
+add_test(NAME case.bubblingBed_ci_end_to_end
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/endToEnd ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+add_test(NAME case.study_runs_and_resumes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/studyResume ${CMAKE_CURRENT_BINARY_DIR}/cases/studyResume)
+set_tests_properties(case.bubblingBed_ci_end_to_end case.study_runs_and_resumes PROPERTIES TIMEOUT 900)

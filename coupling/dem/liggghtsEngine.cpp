@@ -170,6 +170,21 @@ void DemEngine::setFluidForce(int i, double K, const double uf[3], const double 
     }
 }
 
+void DemEngine::fluidForce(int i, double f[3]) const
+{
+    FixCfdDragImplicit* fix = impl_->fluid;
+    const double* v = impl_->lmp->atom->v[i];
+    for (int k = 0; k < 3; k++)
+        f[k] = fix->Ksl()[i] * (fix->uf()[i][k] - v[k]) + fix->fExplicit()[i][k] + fix->fStress()[i][k];
+}
+
+double DemEngine::pairProperty(const std::string& name, int typeI, int typeJ, double fallback) const
+{
+    auto* property = static_cast<LAMMPS_NS::FixPropertyGlobal*>(impl_->lmp->modify->find_fix_property(
+        name.c_str(), "property/global", "peratomtypepair", 0, 0, "cfd coupling", false));
+    return property ? property->compute_array(typeI - 1, typeJ - 1) : fallback;
+}
+
 const double* DemEngine::fluidImpulse(int i) const { return impl_->fluid->fluidImpulse()[i]; }
 
 void DemEngine::resetFluidImpulse()

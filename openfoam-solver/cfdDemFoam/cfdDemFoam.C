@@ -31,6 +31,7 @@ Usage
 #include "fvcReconstruct.H"
 #include "pimpleControl.H"
 #include "demCloud.H"
+#include "runOutput.H"
 #include "runProgress.H"
 
 int main(int argc, char *argv[])
@@ -71,6 +72,7 @@ int main(int argc, char *argv[])
             }
         }
         cloud.gasSolved(U);
+        output.write();
         progress.stopCfd();
 
         runTime.write();

@@ -33,6 +33,9 @@ volVectorField U
 demCoupling::demCloud cloud(U, p, rho, nu);
 const volScalarField& voidfraction = cloud.voidfraction();
 
+// The run's HDF5 + XDMF file (couplingProperties output{}, docs/hdf5-output.md)
+demCoupling::runOutput output(cloud, U, p, rho, nu);
+
 // Volume-averaged (superficial) flux eps_f U_f . S
 surfaceScalarField phi
 (

@@ -1,4 +1,4 @@
-"""V3 and V7 (SPEC section 7) from a run of cases/smallBed (or any case with the
+"""V3 and V7 (SPEC section 7) from a run of cases/bubblingBed (or any case with the
 inletPressure/outletPressure function objects and the coupling log):
   V3  time-averaged bed pressure drop = (particle weight + gas weight) / cross-section
   V7  momentum balance between the phases, particle count constant

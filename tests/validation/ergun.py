@@ -3,7 +3,7 @@ voidage, inside the bed (layers of cells two above the distributor to two below 
 surface, away from the interface cells, whose cell-centre gradients mix bed and free gas).
     ergun.py <case> --U <superficial m/s> --name <label> --tolerance <rel>
              [--cells-per-layer 6] [--dz 0.0024]
-Reads p and voidfraction of the latest time of a run of cases/smallBed.
+Reads p and voidfraction of the latest time of a run of cases/bubblingBed.
 """
 import argparse
 import os

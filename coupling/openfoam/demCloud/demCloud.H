@@ -18,7 +18,7 @@ Description
     centre computes its forces (SPEC section 4, Feng et al.).
 
     Read from constant/couplingProperties (the annotated reference is
-    cases/smallBed/constant/couplingProperties):
+    cases/bubblingBed/constant/couplingProperties):
     \verbatim
         demInput          "DEM/in.bed";   // LIGGGHTS input, case-relative
         modelType         A;              // A (default) or B, SPEC section 3
@@ -152,6 +152,13 @@ public:
     void gasSolved(const volVectorField& U);
 
     const volScalarField& voidfraction() const { return voidfraction_; }
+
+    //- couplingProperties, for the models and the run's output
+    const dictionary& dict() const { return dict_; }
+
+    //- The DEM particles of this rank (read-only: positions, velocities,
+    //  the fluid force they feel)
+    const cfddem::DemEngine& dem() const { return *dem_; }
 
     //- Model A (particles feel -V_p grad p) or B (the drag divided by eps)
     bool modelA() const { return modelA_; }

@@ -57,6 +57,11 @@ public:
     // Fluid forces on particle i for the next run(): K (N s/m), uf (m/s), fExplicit and
     // fStress (N), see fix cfd/drag/implicit.
     void setFluidForce(int i, double K, const double uf[3], const double fExplicit[3], const double fStress[3]);
+    // The fluid force (N) particle i feels now: Ksl (uf - v) + fExplicit + fStress.
+    void fluidForce(int i, double f[3]) const;
+    // Value of a `fix property/global <name> peratomtypepair` for atom types i, j (1-based),
+    // or fallback when the input defines no such property (e.g. hamakerConstant).
+    double pairProperty(const std::string& name, int typeI, int typeJ, double fallback) const;
     // Drag impulse (N s) fix cfd/drag/implicit gave particle i since the last reset.
     const double* fluidImpulse(int i) const;
     void resetFluidImpulse();

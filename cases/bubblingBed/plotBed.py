@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Pictures of a cases/smallBed run: voidage snapshots at the write times (bubbles are the
+"""Pictures of a cases/bubblingBed run: voidage snapshots at the write times (bubbles are the
 light regions) and the bed pressure drop against time with the bed weight per area.
 Writes bed.png and bed.json (the figures) in the case folder.
     plotBed.py [case]        (after Allrun)

@@ -1,0 +1,94 @@
+// One run's HDF5 file (layout `cfdDem-1`, docs/hdf5-output.md), written through HDF5's C
+// API with MPI-IO: every rank passes its own rows (its particles, its cells) and the file
+// holds them concatenated in rank order. Beside it an XDMF file (same name, .xmf) that
+// ParaView opens. Plain C++ (no OpenFOAM, no LIGGGHTS), so it is tested on its own.
+//
+// Every method is collective: all ranks of the communicator call it, in the same order;
+// attribute and series values must be the same on every rank.
+#ifndef CFDDEM_RUN_FILE_H
+#define CFDDEM_RUN_FILE_H
+
+#include <mpi.h>
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cfddem {
+
+// An HDF5 call that failed; what() names the file and the object.
+struct RunFileError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+// One rank's particles at a snapshot (rows of 3 for the vectors).
+struct ParticleRows
+{
+    std::vector<long long> id;
+    std::vector<double> position, velocity, radius, force;
+};
+
+// One rank's cells at a snapshot, in the order of writeMesh.
+struct GasRows
+{
+    std::vector<double> voidage, U, p;
+};
+
+class RunFile
+{
+public:
+    // Creates (or truncates) h5Path; the series get the given column names.
+    RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames);
+    // Flushes the series and closes the file; reports (never throws) a failure.
+    ~RunFile();
+    RunFile(const RunFile&) = delete;
+    RunFile& operator=(const RunFile&) = delete;
+
+    const std::string& path() const { return path_; }
+
+    // Attributes of /parameters.
+    void setParameter(const std::string& name, double value);
+    void setParameter(const std::string& name, const std::string& value);
+    void setParameter(const std::string& name, const std::array<double, 3>& value);
+
+    // The static mesh: cell centres (rows of 3), cell volumes, the rank's points (rows of 3)
+    // and its hexahedra as 8 indices into those points (the file stores global indices).
+    void writeMesh(const std::vector<double>& cellCentres, const std::vector<double>& cellVolumes,
+                   const std::vector<double>& points, const std::vector<long long>& hexahedra);
+
+    // One row of the series (one value per series name), buffered until the next flush.
+    void appendSeries(const std::vector<double>& row);
+
+    // /snapshots/<k>: particles and gas at time t; flushes the series, rewrites the XDMF.
+    void writeSnapshot(double time, const ParticleRows& particles, const GasRows& gas);
+
+    // Writes the buffered series rows and flushes the file.
+    void flush();
+
+    long long snapshots() const { return static_cast<long long>(snapshotTimes_.size()); }
+
+private:
+    void check(long long status, const std::string& what) const;
+    void writeRows(long long group, const std::string& name, const double* data, long long rows, int cols);
+    void writeRows(long long group, const std::string& name, const long long* data, long long rows, int cols);
+    void writeXdmf() const;
+
+    MPI_Comm comm_;
+    int rank_ = 0;
+    std::string path_;
+    long long file_ = -1;
+    long long parameters_ = -1;
+    std::vector<std::string> seriesNames_;
+    std::vector<long long> seriesSets_;
+    std::vector<double> pendingRows_;
+    long long seriesRows_ = 0;
+    long long nCells_ = 0, nPoints_ = 0;
+    std::vector<double> snapshotTimes_;
+    std::vector<long long> snapshotParticles_;
+};
+
+} // namespace cfddem
+
+#endif

@@ -1,0 +1,361 @@
+// RunFile: collective HDF5 writes with MPI-IO (docs/hdf5-output.md).
+#include "cfddem/runFile.h"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace cfddem {
+
+namespace {
+
+std::string snapshotName(long long k)
+{
+    std::ostringstream s;
+    s << std::setw(6) << std::setfill('0') << k;
+    return s.str();
+}
+
+std::string baseName(const std::string& path)
+{
+    const auto slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string xdmfPath(const std::string& h5Path)
+{
+    const auto dot = h5Path.rfind('.');
+    const auto slash = h5Path.rfind('/');
+    const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    return (hasExtension ? h5Path.substr(0, dot) : h5Path) + ".xmf";
+}
+
+// Closes an HDF5 identifier at the end of a scope.
+struct Handle
+{
+    hid_t id;
+    herr_t (*close)(hid_t);
+    ~Handle()
+    {
+        if (id >= 0) close(id);
+    }
+};
+
+} // namespace
+
+RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames)
+    : comm_(comm), path_(h5Path), seriesNames_(seriesNames)
+{
+    MPI_Comm_rank(comm_, &rank_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by check()
+    Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+    check(H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL), "MPI-IO file access");
+    file_ = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
+    check(file_, "create the file (does its folder exist and is it writable?)");
+
+    Handle scalar{H5Screate(H5S_SCALAR), H5Sclose};
+    Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
+    const std::string format = "cfdDem-1";
+    H5Tset_size(text.id, format.size());
+    Handle attribute{H5Acreate2(file_, "format", text.id, scalar.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    check(H5Awrite(attribute.id, text.id, format.c_str()), "attribute /format");
+
+    parameters_ = H5Gcreate2(file_, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    check(parameters_, "group /parameters");
+    Handle series{H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(series.id, "group /series");
+    Handle snapshots{H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(snapshots.id, "group /snapshots");
+
+    // extendible 1-D series, chunked by 4096 rows; /snapshots/time the same way
+    auto extendible = [&](hid_t group, const std::string& name)
+    {
+        const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 4096;
+        Handle space{H5Screate_simple(1, &zero, &unlimited), H5Sclose};
+        Handle plist{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+        H5Pset_chunk(plist.id, 1, &chunk);
+        const hid_t set = H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, plist.id,
+                                     H5P_DEFAULT);
+        check(set, "dataset " + name);
+        return static_cast<long long>(set);
+    };
+    for (const auto& name : seriesNames_) seriesSets_.push_back(extendible(series.id, name));
+    seriesSets_.push_back(extendible(snapshots.id, "time"));
+}
+
+RunFile::~RunFile()
+{
+    try
+    {
+        flush();
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "RunFile: %s\n", e.what());
+    }
+    for (long long set : seriesSets_) H5Dclose(set);
+    if (parameters_ >= 0) H5Gclose(parameters_);
+    if (file_ >= 0) H5Fclose(file_);
+}
+
+void RunFile::check(long long status, const std::string& what) const
+{
+    if (status < 0) throw RunFileError(path_ + ": HDF5 failed to write " + what);
+}
+
+void RunFile::setParameter(const std::string& name, double value)
+{
+    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+    Handle attribute{H5Acreate2(parameters_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose};
+    check(attribute.id, "parameter " + name);
+    check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, &value), "parameter " + name);
+}
+
+void RunFile::setParameter(const std::string& name, const std::string& value)
+{
+    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+    Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(text.id, value.empty() ? 1 : value.size());
+    Handle attribute{H5Acreate2(parameters_, name.c_str(), text.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    check(attribute.id, "parameter " + name);
+    check(H5Awrite(attribute.id, text.id, value.empty() ? "" : value.c_str()), "parameter " + name);
+}
+
+void RunFile::setParameter(const std::string& name, const std::array<double, 3>& value)
+{
+    const hsize_t three = 3;
+    Handle space{H5Screate_simple(1, &three, nullptr), H5Sclose};
+    Handle attribute{H5Acreate2(parameters_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose};
+    check(attribute.id, "parameter " + name);
+    check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, value.data()), "parameter " + name);
+}
+
+namespace {
+
+// A dataset of rows x cols (cols 1: one dimension) filled collectively: each rank writes its
+// rows after those of the lower ranks.
+template<class T>
+herr_t writeDistributed(MPI_Comm comm, hid_t group, const std::string& name, hid_t type, const T* data,
+                        long long rows, int cols)
+{
+    long long offset = 0, total = 0;
+    MPI_Exscan(&rows, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    if (rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
+    MPI_Allreduce(&rows, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+
+    const int rank1 = cols > 1 ? 2 : 1;
+    const hsize_t dims[2] = {static_cast<hsize_t>(total), static_cast<hsize_t>(cols)};
+    Handle fileSpace{H5Screate_simple(rank1, dims, nullptr), H5Sclose};
+    Handle set{H5Dcreate2(group, name.c_str(), type, fileSpace.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose};
+    if (set.id < 0) return -1;
+
+    const hsize_t start[2] = {static_cast<hsize_t>(offset), 0};
+    const hsize_t count[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
+    const hsize_t one[2] = {1, static_cast<hsize_t>(cols)};
+    Handle memSpace{H5Screate_simple(rank1, rows > 0 ? count : one, nullptr), H5Sclose};
+    if (rows > 0)
+        H5Sselect_hyperslab(fileSpace.id, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    else
+    {
+        H5Sselect_none(fileSpace.id);
+        H5Sselect_none(memSpace.id);
+    }
+    Handle transfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
+    H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);
+    static const T dummy{};
+    return H5Dwrite(set.id, type, memSpace.id, fileSpace.id, transfer.id, rows > 0 ? data : &dummy);
+}
+
+// Appends n values (the same on every rank) to an extendible 1-D dataset; rank 0 writes.
+herr_t appendRows(hid_t set, long long oldSize, const double* values, long long n, int rank)
+{
+    const hsize_t newSize = static_cast<hsize_t>(oldSize + n);
+    if (H5Dset_extent(set, &newSize) < 0) return -1;
+    Handle fileSpace{H5Dget_space(set), H5Sclose};
+    const hsize_t start = static_cast<hsize_t>(oldSize), count = static_cast<hsize_t>(n), one = 1;
+    Handle memSpace{H5Screate_simple(1, rank == 0 ? &count : &one, nullptr), H5Sclose};
+    if (rank == 0)
+        H5Sselect_hyperslab(fileSpace.id, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+    else
+    {
+        H5Sselect_none(fileSpace.id);
+        H5Sselect_none(memSpace.id);
+    }
+    Handle transfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
+    H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);
+    return H5Dwrite(set, H5T_NATIVE_DOUBLE, memSpace.id, fileSpace.id, transfer.id, values);
+}
+
+} // namespace
+
+void RunFile::writeRows(long long group, const std::string& name, const double* data, long long rows, int cols)
+{
+    check(writeDistributed(comm_, group, name, H5T_NATIVE_DOUBLE, data, rows, cols), "dataset " + name);
+}
+
+void RunFile::writeRows(long long group, const std::string& name, const long long* data, long long rows, int cols)
+{
+    check(writeDistributed(comm_, group, name, H5T_NATIVE_LLONG, data, rows, cols), "dataset " + name);
+}
+
+void RunFile::writeMesh(const std::vector<double>& cellCentres, const std::vector<double>& cellVolumes,
+                        const std::vector<double>& points, const std::vector<long long>& hexahedra)
+{
+    const long long cells = static_cast<long long>(cellVolumes.size());
+    const long long localPoints = static_cast<long long>(points.size() / 3);
+    if (cellCentres.size() != 3 * cellVolumes.size() || hexahedra.size() != 8 * cellVolumes.size())
+        throw RunFileError(path_ + ": writeMesh needs 3 centre and 8 hexahedron entries per cell");
+
+    long long pointOffset = 0;
+    MPI_Exscan(&localPoints, &pointOffset, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    if (rank_ == 0) pointOffset = 0;
+    std::vector<long long> global(hexahedra);
+    for (auto& index : global) index += pointOffset;
+
+    Handle mesh{H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(mesh.id, "group /mesh");
+    writeRows(mesh.id, "cellCentres", cellCentres.data(), cells, 3);
+    writeRows(mesh.id, "cellVolumes", cellVolumes.data(), cells, 1);
+    writeRows(mesh.id, "points", points.data(), localPoints, 3);
+    writeRows(mesh.id, "hexahedra", global.data(), cells, 8);
+    MPI_Allreduce(&cells, &nCells_, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    MPI_Allreduce(&localPoints, &nPoints_, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+}
+
+void RunFile::appendSeries(const std::vector<double>& row)
+{
+    if (row.size() != seriesNames_.size())
+        throw RunFileError(path_ + ": a series row needs " + std::to_string(seriesNames_.size()) + " values, got " +
+                           std::to_string(row.size()));
+    pendingRows_.insert(pendingRows_.end(), row.begin(), row.end());
+}
+
+void RunFile::flush()
+{
+    const size_t columns = seriesNames_.size();
+    const long long n = columns ? static_cast<long long>(pendingRows_.size() / columns) : 0;
+    if (n > 0)
+    {
+        std::vector<double> column(n);
+        for (size_t c = 0; c < columns; c++)
+        {
+            for (long long r = 0; r < n; r++) column[r] = pendingRows_[r * columns + c];
+            check(appendRows(seriesSets_[c], seriesRows_, column.data(), n, rank_), "series " + seriesNames_[c]);
+        }
+        seriesRows_ += n;
+        pendingRows_.clear();
+    }
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+}
+
+void RunFile::writeSnapshot(double time, const ParticleRows& particles, const GasRows& gas)
+{
+    const long long n = static_cast<long long>(particles.id.size());
+    const long long cells = static_cast<long long>(gas.voidage.size());
+    if (particles.position.size() != 3 * particles.id.size() || particles.velocity.size() != 3 * particles.id.size() ||
+        particles.force.size() != 3 * particles.id.size() || particles.radius.size() != particles.id.size())
+        throw RunFileError(path_ + ": a particle snapshot needs id, radius and 3-vectors of the same length");
+    if (gas.U.size() != 3 * gas.voidage.size() || gas.p.size() != gas.voidage.size())
+        throw RunFileError(path_ + ": a gas snapshot needs voidage, U and p for the same cells");
+
+    const std::string name = "snapshots/" + snapshotName(snapshots());
+    Handle group{H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(group.id, "group /" + name);
+    {
+        Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+        Handle attribute{H5Acreate2(group.id, "time", H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                         H5Aclose};
+        check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, &time), "/" + name + " time");
+    }
+    Handle p{H5Gcreate2(group.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(p.id, "/" + name + "/particles");
+    writeRows(p.id, "id", particles.id.data(), n, 1);
+    writeRows(p.id, "position", particles.position.data(), n, 3);
+    writeRows(p.id, "velocity", particles.velocity.data(), n, 3);
+    writeRows(p.id, "radius", particles.radius.data(), n, 1);
+    writeRows(p.id, "force", particles.force.data(), n, 3);
+    Handle g{H5Gcreate2(group.id, "gas", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(g.id, "/" + name + "/gas");
+    writeRows(g.id, "voidage", gas.voidage.data(), cells, 1);
+    writeRows(g.id, "U", gas.U.data(), cells, 3);
+    writeRows(g.id, "p", gas.p.data(), cells, 1);
+
+    check(appendRows(seriesSets_.back(), snapshots(), &time, 1, rank_), "/snapshots/time");
+    long long total = 0;
+    MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    snapshotTimes_.push_back(time);
+    snapshotParticles_.push_back(total);
+    flush();
+    if (rank_ == 0) writeXdmf();
+}
+
+// XDMF 3: two temporal collections, the gas on the hexahedra and the particles as points,
+// whose data items point into the HDF5 file.
+void RunFile::writeXdmf() const
+{
+    const std::string h5 = baseName(path_);
+    auto item = [&](const std::string& dataset, long long rows, int cols, bool integer)
+    {
+        std::ostringstream s;
+        s << "<DataItem Dimensions=\"" << rows;
+        if (cols > 1) s << ' ' << cols;
+        s << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << h5 << ":"
+          << dataset << "</DataItem>";
+        return s.str();
+    };
+    auto attribute = [&](const std::string& name, const std::string& dataset, long long rows, int cols,
+                         const char* centre)
+    {
+        return "      <Attribute Name=\"" + name + "\" AttributeType=\"" + (cols == 3 ? "Vector" : "Scalar") +
+               "\" Center=\"" + centre + "\">" + item(dataset, rows, cols, name == "id") + "</Attribute>\n";
+    };
+
+    std::ostringstream x;
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+    x << "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (size_t k = 0; k < snapshotTimes_.size(); k++)
+    {
+        const std::string s = "/snapshots/" + snapshotName(static_cast<long long>(k)) + "/gas/";
+        x << "   <Grid Name=\"gas\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << std::setprecision(10) << snapshotTimes_[k] << "\"/>\n"
+          << "    <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"" << nCells_ << "\">"
+          << item("/mesh/hexahedra", nCells_, 8, true) << "</Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item("/mesh/points", nPoints_, 3, false) << "</Geometry>\n"
+          << attribute("voidage", s + "voidage", nCells_, 1, "Cell") << attribute("U", s + "U", nCells_, 3, "Cell")
+          << attribute("p", s + "p", nCells_, 1, "Cell") << "   </Grid>\n";
+    }
+    x << "  </Grid>\n  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (size_t k = 0; k < snapshotTimes_.size(); k++)
+    {
+        const long long n = snapshotParticles_[k];
+        const std::string s = "/snapshots/" + snapshotName(static_cast<long long>(k)) + "/particles/";
+        x << "   <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << std::setprecision(10) << snapshotTimes_[k] << "\"/>\n"
+          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item(s + "position", n, 3, false) << "</Geometry>\n"
+          << attribute("id", s + "id", n, 1, "Node") << attribute("velocity", s + "velocity", n, 3, "Node")
+          << attribute("radius", s + "radius", n, 1, "Node") << attribute("force", s + "force", n, 3, "Node")
+          << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+
+    // write beside, then rename: a reader never sees half a file
+    const std::string target = xdmfPath(path_), partial = target + ".partial";
+    {
+        std::ofstream out(partial);
+        out << x.str();
+        if (!out) throw RunFileError(target + ": cannot write the XDMF file");
+    }
+    if (std::rename(partial.c_str(), target.c_str()) != 0)
+        throw RunFileError(target + ": cannot write the XDMF file");
+}
+
+} // namespace cfddem

@@ -1,0 +1,310 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "runOutput.H"
+#include "cellModel.H"
+#include "surfaceFields.H"
+#include "mathematicalConstants.H"
+#include "OSspecific.H"
+
+#include <cmath>
+
+namespace
+{
+
+// The area average of a patch field over every rank's faces of the patch
+Foam::scalar areaAverage(const Foam::volScalarField& f, const Foam::label patchi)
+{
+    using namespace Foam;
+    const scalarField& magSf = f.mesh().magSf().boundaryField()[patchi];
+    return gSum(f.boundaryField()[patchi]*magSf)/gSum(magSf);
+}
+
+std::array<double, 3> array3(const Foam::vector& v)
+{
+    return {v.x(), v.y(), v.z()};
+}
+
+} // namespace
+
+
+Foam::label Foam::demCoupling::runOutput::patch(const word& key) const
+{
+    const word name(dict_.getOrDefault<word>(key, key == "inletPatch" ? "inlet" : "outlet"));
+    const label patchi = U_.mesh().boundaryMesh().findPatchID(name);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << key << " is " << name << "; the mesh has no such patch (its"
+            << " patches: " << U_.mesh().boundaryMesh().names() << ")"
+            << exit(FatalIOError);
+    }
+    return patchi;
+}
+
+
+Foam::scalar Foam::demCoupling::runOutput::analysisScale() const
+{
+    const scalar scale(dict_.getOrDefault<scalar>("analysisScale", 1));
+    if (!(scale > 0))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "analysisScale is " << scale << "; it must be > 0"
+            << exit(FatalIOError);
+    }
+    return scale;
+}
+
+
+Foam::demCoupling::runOutput::runOutput
+(
+    const demCloud& cloud,
+    const volVectorField& U,
+    const volScalarField& p,
+    const dimensionedScalar& rho,
+    const dimensionedScalar& nu
+)
+:
+    cloud_(cloud),
+    U_(U),
+    p_(p),
+    rho_(rho),
+    nu_(nu),
+    dict_(cloud.dict().subOrEmptyDict("output")),
+    enabled_(dict_.getOrDefault<bool>("enabled", true)),
+    interval_(0),
+    nextSnapshot_(0),
+    inletPatch_(-1),
+    outletPatch_(-1),
+    probeCell_(-1)
+{
+    if (!enabled_)
+    {
+        return;
+    }
+    const fvMesh& mesh = U.mesh();
+    const Time& runTime = mesh.time();
+    interval_ = dict_.getOrDefault<scalar>
+    (
+        "snapshotInterval",
+        runTime.controlDict().get<scalar>("writeInterval")
+    );
+    if (!(interval_ >= runTime.deltaTValue()))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "snapshotInterval is " << interval_ << " s; it must be at least"
+            << " the CFD time step " << runTime.deltaTValue() << " s"
+            << exit(FatalIOError);
+    }
+    inletPatch_ = patch("inletPatch");
+    outletPatch_ = patch("outletPatch");
+
+    const boundBox bounds(mesh.bounds());
+    const scalar distributor(dict_.getOrDefault<scalar>("distributorHeight", 0));
+    const scalar scale(analysisScale());
+    const point probe
+    (
+        dict_.getOrDefault<point>
+        (
+            "probeLocation",
+            point(bounds.centre().x(), bounds.centre().y(), distributor + 0.065*scale)
+        )
+    );
+    probeCell_ = mesh.findCell(probe);
+    if (returnReduce(probeCell_, maxOp<label>()) < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "probeLocation " << probe << " is outside the mesh " << bounds
+            << exit(FatalIOError);
+    }
+
+    const fileName caseDir(runTime.rootPath()/runTime.globalCaseName());
+    const fileName file(dict_.getOrDefault<fileName>("file", "postProcessing/cfdDem.h5"));
+    const fileName path(file.isAbsolute() ? file : caseDir/file);
+    if (Pstream::master())
+    {
+        mkDir(path.path());
+    }
+    // every rank waits for the folder before the collective create
+    returnReduce(label(0), sumOp<label>());
+    try
+    {
+        file_.reset
+        (
+            new cfddem::RunFile
+            (
+                MPI_COMM_WORLD,
+                path,
+                {"time", "pressureDrop", "probeVoidage"}
+            )
+        );
+        writeParameters(probe);
+        writeMesh();
+        writeSnapshot();
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    nextSnapshot_ = label(std::floor(runTime.value()/interval_ + 0.5)) + 1;
+    Info<< "HDF5 output: " << path << ", snapshots every " << interval_
+        << " s, probe at " << probe << nl << endl;
+}
+
+
+void Foam::demCoupling::runOutput::writeParameters(const point& probe)
+{
+    const fvMesh& mesh = U_.mesh();
+    const cfddem::DemEngine& dem = cloud_.dem();
+    scalar radiusSum = 0, massSum = 0, volumeSum = 0;
+    for (int i = 0; i < dem.nLocal(); i++)
+    {
+        const scalar r = dem.radius(i);
+        radiusSum += r;
+        massSum += dem.mass(i);
+        volumeSum += 4.0/3.0*constant::mathematical::pi*r*r*r;
+    }
+    reduce(radiusSum, sumOp<scalar>());
+    reduce(massSum, sumOp<scalar>());
+    reduce(volumeSum, sumOp<scalar>());
+    const scalar n = scalar(dem.nGlobal());
+
+    // the superficial velocity entering at the inlet: eps_b U_b . S over the area
+    const label inlet = inletPatch_;
+    const scalarField& magSf = mesh.magSf().boundaryField()[inlet];
+    const scalar Ug =
+        -gSum
+        (
+            cloud_.voidfraction().boundaryField()[inlet]
+           *(U_.boundaryField()[inlet] & mesh.Sf().boundaryField()[inlet])
+        )/gSum(magSf);
+
+    const dictionary& coupling = cloud_.dict();
+    cfddem::RunFile& f = *file_;
+    f.setParameter("hamakerConstant", dem.pairProperty("hamakerConstant", 1, 1, 0.0));
+    f.setParameter("superficialVelocity", Ug);
+    f.setParameter("particleDiameter", n > 0 ? 2*radiusSum/n : 0.0);
+    f.setParameter("particleDensity", volumeSum > 0 ? massSum/volumeSum : 0.0);
+    f.setParameter("nParticles", n);
+    f.setParameter("domainMin", array3(mesh.bounds().min()));
+    f.setParameter("domainMax", array3(mesh.bounds().max()));
+    f.setParameter("distributorHeight", dict_.getOrDefault<scalar>("distributorHeight", 0));
+    f.setParameter("analysisScale", analysisScale());
+    f.setParameter("gasDensity", rho_.value());
+    f.setParameter("gasViscosity", rho_.value()*nu_.value());
+    f.setParameter("cfdTimeStep", mesh.time().deltaTValue());
+    f.setParameter("demTimeStep", dem.timestep());
+    f.setParameter("snapshotInterval", interval_);
+    f.setParameter("dragModel", coupling.get<word>("dragModel"));
+    f.setParameter("voidageModel", coupling.get<word>("voidageModel"));
+    f.setParameter("momentumCoupling", coupling.get<word>("momentumCoupling"));
+    f.setParameter("modelType", cloud_.modelA() ? std::string("A") : std::string("B"));
+    f.setParameter("probeLocation", array3(probe));
+    f.setParameter("caseName", std::string(mesh.time().globalCaseName()));
+    f.setParameter("nProcessors", scalar(Pstream::nProcs()));
+}
+
+
+void Foam::demCoupling::runOutput::writeMesh()
+{
+    const fvMesh& mesh = U_.mesh();
+    const cellShapeList& shapes = mesh.cellShapes();
+    const cellModel& hex = cellModel::ref(cellModel::HEX);
+    std::vector<double> centres, volumes, points;
+    std::vector<long long> hexahedra;
+    forAll(shapes, celli)
+    {
+        if (shapes[celli].model() != hex)
+        {
+            FatalErrorInFunction
+                << "cell " << celli << " at " << mesh.C()[celli] << " is a "
+                << shapes[celli].model().name() << "; the HDF5 output writes"
+                << " hexahedral meshes (set output { enabled false; } in"
+                << " constant/couplingProperties for others)" << exit(FatalError);
+        }
+        const vector& c = mesh.C()[celli];
+        centres.insert(centres.end(), {c.x(), c.y(), c.z()});
+        volumes.push_back(mesh.V()[celli]);
+        for (const label pointi : shapes[celli]) hexahedra.push_back(pointi);
+    }
+    for (const point& pt : mesh.points())
+    {
+        points.insert(points.end(), {pt.x(), pt.y(), pt.z()});
+    }
+    file_->writeMesh(centres, volumes, points, hexahedra);
+}
+
+
+void Foam::demCoupling::runOutput::writeSnapshot()
+{
+    const cfddem::DemEngine& dem = cloud_.dem();
+    cfddem::ParticleRows particles;
+    const int n = dem.nLocal();
+    particles.id.reserve(n);
+    for (int i = 0; i < n; i++)
+    {
+        double force[3];
+        dem.fluidForce(i, force);
+        const double* x = dem.position(i);
+        const double* v = dem.velocity(i);
+        particles.id.push_back(dem.id(i));
+        particles.position.insert(particles.position.end(), x, x + 3);
+        particles.velocity.insert(particles.velocity.end(), v, v + 3);
+        particles.radius.push_back(dem.radius(i));
+        particles.force.insert(particles.force.end(), force, force + 3);
+    }
+
+    cfddem::GasRows gas;
+    const scalarField& eps = cloud_.voidfraction().primitiveField();
+    gas.voidage.assign(eps.begin(), eps.end());
+    for (const vector& u : U_.primitiveField())
+    {
+        gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
+    }
+    for (const scalar pk : p_.primitiveField())
+    {
+        gas.p.push_back(pk*rho_.value());
+    }
+    file_->writeSnapshot(U_.mesh().time().value(), particles, gas);
+}
+
+
+Foam::scalar Foam::demCoupling::runOutput::pressureDrop() const
+{
+    return rho_.value()*(areaAverage(p_, inletPatch_) - areaAverage(p_, outletPatch_));
+}
+
+
+Foam::scalar Foam::demCoupling::runOutput::probeVoidage() const
+{
+    const scalar local =
+        probeCell_ >= 0 ? cloud_.voidfraction()[probeCell_] : -GREAT;
+    return returnReduce(local, maxOp<scalar>());
+}
+
+
+void Foam::demCoupling::runOutput::write()
+{
+    if (!enabled_)
+    {
+        return;
+    }
+    const Time& runTime = U_.mesh().time();
+    try
+    {
+        file_->appendSeries({runTime.value(), pressureDrop(), probeVoidage()});
+        if (runTime.value() >= nextSnapshot_*interval_ - 0.5*runTime.deltaTValue())
+        {
+            writeSnapshot();
+            nextSnapshot_ = label(std::floor(runTime.value()/interval_ + 0.5)) + 1;
+        }
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+}
+
+
+// ************************************************************************* //

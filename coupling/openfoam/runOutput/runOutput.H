@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM van der Waals suite -- GPL-3.0-or-later
+
+Class
+    Foam::demCoupling::runOutput
+
+Description
+    The run's HDF5 file (docs/hdf5-output.md) and its XDMF companion: the
+    run's parameters and mesh once, the bed pressure drop and the probe
+    voidage after every CFD step, and snapshots of the particles and the gas
+    fields at every snapshot interval. The writing itself is cfddem::RunFile
+    (coupling/hdf5, plain C++); this class gathers what it writes from the
+    OpenFOAM fields and the DEM particles.
+
+    Read from the optional sub-dictionary output of
+    constant/couplingProperties (every key optional):
+    \verbatim
+        output
+        {
+            enabled           true;
+            file              "postProcessing/cfdDem.h5";   // case-relative
+            snapshotInterval  0.01;   // s; default: controlDict writeInterval
+            distributorHeight 0.0024; // m, z of the porous plate (default 0)
+            analysisScale     1;      // a reduced bed: its settled height
+                              // over the paper's 0.085 m; scales the default
+                              // probe height and the analyses' bubble bands
+            probeLocation     (0.0252 0.0029 0.0674); // default: the centre
+                              // of the width and the thickness, 0.065 m x
+                              // analysisScale above the distributor (SPEC A1)
+            inletPatch        inlet;  // the pressure drop: inlet - outlet
+            outletPatch       outlet;
+        }
+    \endverbatim
+
+SourceFiles
+    runOutput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCoupling_runOutput_H
+#define demCoupling_runOutput_H
+
+#include "demCloud.H"
+#include "cfddem/runFile.h"
+
+#include <memory>
+
+namespace Foam
+{
+namespace demCoupling
+{
+
+class runOutput
+{
+        const demCloud& cloud_;
+        const volVectorField& U_;
+        const volScalarField& p_;
+        const dimensionedScalar rho_;
+        const dimensionedScalar nu_;
+        const dictionary dict_;
+        const bool enabled_;
+        scalar interval_;
+        label nextSnapshot_;
+        label inletPatch_;
+        label outletPatch_;
+        label probeCell_;
+        std::unique_ptr<cfddem::RunFile> file_;
+
+    // Private Member Functions
+
+        label patch(const word& key) const;
+        scalar analysisScale() const;
+        void writeParameters(const point& probe);
+        void writeMesh();
+        void writeSnapshot();
+        scalar pressureDrop() const;
+        scalar probeVoidage() const;
+
+public:
+
+    //- Open the file and write the parameters, the mesh and the first
+    //  snapshot; U, p (kinematic), rho and nu (kinematic) are the solver's
+    runOutput
+    (
+        const demCloud& cloud,
+        const volVectorField& U,
+        const volScalarField& p,
+        const dimensionedScalar& rho,
+        const dimensionedScalar& nu
+    );
+
+    //- After each CFD step: the series, and a snapshot when one is due
+    void write();
+};
+
+} // End namespace demCoupling
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,204 @@
+"""All analyses of one run (SPEC section 6, A1-A6): the ``analysis.json`` summary and the
+plots, and the ``cfdDemAnalyse`` command.
+
+    cfdDemAnalyse <case folder or .h5> [--out DIR] [--window SECONDS] [--start SECONDS]
+                  [--distributor Z]
+"""
+import argparse
+import json
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import bubbles as bubble_analysis
+from .frequency import dominant_frequency
+from .run import load_run
+from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
+from .voidage_pdf import analyse_voidage_pdf
+
+FORMAT = "cfdDem-analysis-1"
+UNITS = {
+    "run.hamaker_constant": "J", "run.superficial_velocity": "m/s", "run.bond_number": "-",
+    "run.particle_diameter": "m", "run.particle_density": "kg/m^3",
+    "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
+    "run.band_scale": "- (A3/A4 bands = the paper's x this; a reduced bed's analysisScale)",
+    "run.width": "m", "run.height": "m (above the distributor)",
+    "run.start_time": "s", "run.end_time": "s",
+    "voidage_pdf.bin_centres": "-", "voidage_pdf.density": "1 (per unit voidage)",
+    "voidage_pdf.emulsion_peak_voidage": "-", "voidage_pdf.bubble_peak_voidage": "-",
+    "voidage_pdf.emulsion_voidage": "-",
+    "solid_velocity.x": "m (cell centres, from the left wall)",
+    "solid_velocity.z": "m (cell centres, above the distributor)",
+    "solid_velocity.ux": "m/s ([row][column]; null: no particle)", "solid_velocity.uz": "m/s",
+    "solid_velocity.mean_particle_speed": "m/s",
+    "solid_velocity.window_start": "s", "solid_velocity.window_end": "s",
+    "bubble_diameter.bands[].centre/low/high": "m (above the distributor)",
+    "bubble_diameter.bands[].mean/std/ci95": "m (ci95: half-width of the 95 % CI)",
+    "bubble_rise_velocity.bands[].centre/low/high": "m",
+    "bubble_rise_velocity.bands[].mean/std/ci95": "m/s",
+    "bubble_events.tracked_time": "s",
+    "bubble_events.coalescence_frequency": "1/s", "bubble_events.breakup_frequency": "1/s",
+    "bubble_events.frequency_ratio": "- (coalescence / break-up)",
+    "pressure_drop.mean": "Pa", "pressure_drop.dominant_frequency": "Hz",
+    "pressure_drop.sampling_frequency": "Hz", "pressure_drop.duration": "s",
+    "pressure_drop.frequency": "Hz", "pressure_drop.power": "Pa^2/Hz",
+}
+
+
+@dataclass
+class Analysis:
+    """The results of A1-A6 on one run."""
+    run: object
+    start_time: float
+    pdf: object
+    velocity: object
+    frames: list
+    tables: object
+    diameter_bands: list
+    rise_bands: list
+    events: dict
+    spectrum: object
+    pressure_mean: float
+
+    def run_summary(self):
+        run = self.run
+        return {"source": os.path.abspath(run.path),
+                "case_name": run.parameters.get("caseName"),
+                "hamaker_constant": run.hamaker_constant,
+                "superficial_velocity": run.superficial_velocity,
+                "bond_number": run.bond,
+                "particle_diameter": run.parameters.get("particleDiameter"),
+                "particle_density": run.parameters.get("particleDensity"),
+                "distributor_height": run.distributor_height,
+                "band_scale": run.band_scale,
+                "width": run.width, "height": run.height,
+                "start_time": self.start_time,
+                "end_time": float(run.series_time[-1]) if len(run.series_time) else None}
+
+    def summary(self):
+        return {"format": FORMAT,
+                "run": self.run_summary(),
+                "voidage_pdf": self.pdf.summary(),
+                "solid_velocity": self.velocity.summary(),
+                "bubble_diameter": {"voidage_threshold": bubble_analysis.BUBBLE_VOIDAGE,
+                                    "n_frames": len(self.frames),
+                                    "n_bubbles": int(len(self.tables.diameter)),
+                                    "bands": self.diameter_bands},
+                "bubble_rise_velocity": {"n_links": int(len(self.tables.rise_velocity)),
+                                         "bands": self.rise_bands},
+                "bubble_events": self.events,
+                "pressure_drop": dict(mean=self.pressure_mean, **self.spectrum.summary()),
+                "units": UNITS}
+
+
+def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
+                max_match_distance=bubble_analysis.DEFAULT_MATCH_DISTANCE):
+    """A1-A6 on a :class:`cfddem.run.Run`. ``start_time`` drops the earlier part of the series
+    and of the gas snapshots (the start-up); ``window`` is A2's averaging window."""
+    in_series = run.series_time >= start_time
+    pdf = analyse_voidage_pdf(run.probe_voidage[in_series])
+    velocity = analyse_solid_velocity(run, window)
+    frames = bubble_analysis.detect_frames(run, start_time)
+    tables = bubble_analysis.track(frames, max_match_distance)
+    spectrum = dominant_frequency(run.series_time[in_series], run.pressure_drop[in_series])
+    pressure_mean = float(np.mean(run.pressure_drop[in_series])) if np.any(in_series) else None
+    return Analysis(run, float(start_time), pdf, velocity, frames, tables,
+                    bubble_analysis.diameter_statistics(tables, run.band_scale),
+                    bubble_analysis.rise_statistics(tables, run.band_scale),
+                    bubble_analysis.event_statistics(tables), spectrum, pressure_mean)
+
+
+def write_json(data, path):
+    """JSON with NaN written as null."""
+    def clean(value):
+        if isinstance(value, dict):
+            return {k: clean(v) for k, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [clean(v) for v in value]
+        if isinstance(value, (float, np.floating)):
+            return None if not np.isfinite(value) else float(value)
+        if isinstance(value, np.integer):
+            return int(value)
+        return value
+    with open(path, "w") as f:
+        json.dump(clean(data), f, indent=1)
+        f.write("\n")
+
+
+def human_summary(summary):
+    """A few lines for the terminal."""
+    def fmt(value, spec=".4g"):
+        return "-" if value is None else format(value, spec)
+    run, pdf, vel = summary["run"], summary["voidage_pdf"], summary["solid_velocity"]
+    lines = [f"run: {run['source']}  H = {fmt(run['hamaker_constant'])} J, "
+             f"U_g = {fmt(run['superficial_velocity'])} m/s, Bo = {fmt(run['bond_number'])}",
+             f"A1 voidage PDF: emulsion peak {fmt(pdf['emulsion_peak_voidage'], '.3f')}, "
+             f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",
+             f"A2 solid velocity: {vel['n_snapshots']} snapshots, mean particle speed "
+             f"{fmt(vel['mean_particle_speed'])} m/s"]
+    for band in summary["bubble_diameter"]["bands"]:
+        lines.append(f"A3 D at {100 * band['centre']:.1f} cm: {fmt(band['mean'])} m "
+                     f"+- {fmt(band['ci95'])} (n = {band['n']})")
+    for band in summary["bubble_rise_velocity"]["bands"]:
+        lines.append(f"A4 rise velocity at {100 * band['centre']:.1f} cm: {fmt(band['mean'])} m/s "
+                     f"+- {fmt(band['ci95'])} (n = {band['n']})")
+    ev = summary["bubble_events"]
+    lines.append(f"A5 coalescences {ev['coalescences']}, break-ups {ev['breakups']} in "
+                 f"{fmt(ev['tracked_time'])} s, ratio {fmt(ev['frequency_ratio'])}")
+    lines.append(f"A6 pressure-drop dominant frequency {fmt(summary['pressure_drop']['dominant_frequency'])} Hz")
+    return "\n".join(lines)
+
+
+def write_plots(analysis, out_dir):
+    """The PNGs of one run; returns their paths."""
+    from . import plots
+    return plots.analysis_plots(analysis, out_dir)
+
+
+def default_output_folder(source):
+    """``<case>/postProcessing/analysis`` (for a .h5 file: beside it, ``analysis``)."""
+    if os.path.isdir(source):
+        return os.path.join(source, "postProcessing", "analysis")
+    return os.path.join(os.path.dirname(os.path.abspath(source)), "analysis")
+
+
+def analyse_to_folder(source, out_dir=None, window=DEFAULT_WINDOW, start_time=0.0,
+                      distributor_height=None, plots=True, band_scale=None):
+    """Analyse a run and write analysis.json (and the plots) in ``out_dir``; returns the summary."""
+    run = load_run(source, distributor_height, band_scale)
+    analysis = analyse_run(run, window, start_time)
+    out_dir = out_dir or default_output_folder(source)
+    os.makedirs(out_dir, exist_ok=True)
+    summary = analysis.summary()
+    write_json(summary, os.path.join(out_dir, "analysis.json"))
+    if plots:
+        write_plots(analysis, out_dir)
+    return summary
+
+
+def argument_parser():
+    parser = argparse.ArgumentParser(prog="cfdDemAnalyse", description=__doc__.split("\n\n")[0])
+    parser.add_argument("source", help="case folder (reads postProcessing/cfdDem.h5) or .h5 file")
+    parser.add_argument("--out", help="output folder (default <case>/postProcessing/analysis)")
+    parser.add_argument("--window", type=float, default=DEFAULT_WINDOW,
+                        help="A2 averaging window: the last SECONDS of the run (default 1)")
+    parser.add_argument("--start", type=float, default=0.0,
+                        help="ignore series and gas snapshots before this time (s), the start-up")
+    parser.add_argument("--distributor", type=float, default=None,
+                        help="mesh z of the distributor plate (m); default the file's "
+                             "distributorHeight, else 0.0024")
+    parser.add_argument("--band-scale", type=float, default=None,
+                        help="multiply the A3/A4 band heights and widths (default the file's "
+                             "analysisScale, else 1: the paper's bands)")
+    return parser
+
+
+def main(argv=None):
+    args = argument_parser().parse_args(argv)
+    out_dir = args.out or default_output_folder(args.source)
+    summary = analyse_to_folder(args.source, out_dir, args.window, args.start, args.distributor,
+                                band_scale=args.band_scale)
+    print(human_summary(summary))
+    print(f"wrote {os.path.join(out_dir, 'analysis.json')} and the plots")
+    return 0

@@ -1,0 +1,76 @@
+"""A6 (SPEC section 6): dominant frequency of the bed pressure-drop signal.
+
+The series is resampled onto uniform times if its steps vary, linearly detrended and its
+power spectral density estimated with Welch's method (scipy.signal.welch, Hann segments of
+``segment`` seconds, zero-padded 8 times); the dominant frequency is the highest local maximum above
+``min_frequency`` (default 0.5 Hz: slower drifts are not bubbling), refined by a parabola
+through the log-power of the peak bin and its neighbours."""
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import detrend, find_peaks, welch
+
+DEFAULT_MIN_FREQUENCY = 0.5   # Hz
+DEFAULT_SEGMENT = 4.0         # s
+
+
+@dataclass
+class PressureSpectrum:
+    frequency: np.ndarray   # Hz
+    power: np.ndarray       # Pa^2/Hz
+    dominant_frequency: float
+    sampling_frequency: float
+    duration: float
+
+    def summary(self, max_points=400):
+        step = max(1, len(self.frequency) // max_points)
+        return {"dominant_frequency": self.dominant_frequency,
+                "sampling_frequency": self.sampling_frequency,
+                "duration": self.duration,
+                "frequency": self.frequency[::step].tolist(),
+                "power": self.power[::step].tolist()}
+
+
+def uniform_series(time, values):
+    """(sampling frequency, values on uniform steps): the series as is when its steps are
+    uniform to 1e-6, else linearly interpolated onto the median step."""
+    time = np.asarray(time, float)
+    values = np.asarray(values, float)
+    order = np.argsort(time, kind="stable")
+    time, values = time[order], values[order]
+    keep = np.concatenate(([True], np.diff(time) > 0))
+    time, values = time[keep], values[keep]
+    step = float(np.median(np.diff(time)))
+    if np.max(np.abs(np.diff(time) - step)) > 1e-6 * step:
+        uniform = np.arange(time[0], time[-1] + 0.5 * step, step)
+        values = np.interp(uniform, time, values)
+    return 1.0 / step, values
+
+
+def dominant_frequency(time, values, min_frequency=DEFAULT_MIN_FREQUENCY, segment=DEFAULT_SEGMENT):
+    """A6: :class:`PressureSpectrum` of a series; ``dominant_frequency`` None when there are
+    fewer than 16 samples, no oscillation or no peak above ``min_frequency``."""
+    time = np.asarray(time, float)
+    if len(time) < 16:
+        return PressureSpectrum(np.zeros(0), np.zeros(0), None, None, 0.0)
+    fs, signal = uniform_series(time, values)
+    scale = max(1.0, float(np.max(np.abs(signal))))
+    signal = detrend(signal, type="linear")
+    if np.std(signal) <= 1e-9 * scale:     # constant (or linear) signal: round-off only
+        return PressureSpectrum(np.zeros(0), np.zeros(0), None, float(fs), float(time[-1] - time[0]))
+    nperseg = int(min(len(signal), max(16, round(segment * fs))))
+    nfft = int(2 ** np.ceil(np.log2(8 * nperseg)))
+    frequency, power = welch(signal, fs=fs, window="hann", nperseg=nperseg, nfft=nfft,
+                             detrend=False)
+    peaks, _ = find_peaks(power)
+    peaks = peaks[frequency[peaks] > min_frequency]   # local maxima: no leakage of slower drifts
+    dominant = None
+    if len(peaks) and np.any(power[peaks] > 0):
+        i = peaks[np.argmax(power[peaks])]
+        dominant = float(frequency[i])
+        if 0 < i < len(power) - 1 and np.all(power[i - 1:i + 2] > 0):
+            a, b, c = np.log(power[i - 1:i + 2])
+            denominator = a - 2 * b + c
+            if denominator < 0:
+                dominant += 0.5 * (a - c) / denominator * (frequency[1] - frequency[0])
+    return PressureSpectrum(frequency, power, dominant, float(fs), float(time[-1] - time[0]))

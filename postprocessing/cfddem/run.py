@@ -1,0 +1,325 @@
+"""Reading a cfdDemFoam run: the HDF5 file of docs/hdf5-output.md (format ``cfdDem-1``).
+
+The beds are pseudo-2D (SPEC section 3: one cell through the thickness), so the gas cells are
+mapped onto a structured (x, z) grid; cells that share (x, z) (a mesh with several cells in y)
+are averaged. Coordinates of the analyses: x from the left wall (domainMin x), z above the
+distributor plate (``/parameters`` attribute ``distributorHeight``, else 0.0024 m, the
+plenum cell of our meshes; a CLI option overrides it).
+
+Every problem with the input raises :class:`AnalysisInputError`, which names the file and what
+is wrong; the command-line tools print it as ``cfdDemAnalyse: error: <file>: <what>``.
+"""
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+try:
+    import h5py
+except ImportError:  # pragma: no cover - h5py is a requirement of the package
+    h5py = None
+
+DEFAULT_DISTRIBUTOR_HEIGHT = 0.0024  # m: the plenum cell under the plate in our meshes
+GRAVITY = 9.81                        # m/s^2 (SPEC section 2)
+MIN_SEPARATION = 0.4e-9               # m, h_min (SPEC section 2)
+RUN_FILE_IN_CASE = os.path.join("postProcessing", "cfdDem.h5")
+
+
+class AnalysisInputError(Exception):
+    """Unusable input: ``path`` is the file, ``what`` says what is wrong with it."""
+
+    def __init__(self, path, what):
+        super().__init__(f"{path}: {what}")
+        self.path = str(path)
+        self.what = what
+
+
+def bond_number(hamaker_constant, particle_diameter, particle_density):
+    """Bond number Bo = F_max / (m g) of equal spheres (SPEC section 2, paper Table 3):
+    F_max = H R* / (6 h_min^2) with R* = R/2, m from the diameter and the density."""
+    radius = 0.5 * particle_diameter
+    f_max = hamaker_constant * (radius / 2.0) / (6.0 * MIN_SEPARATION ** 2)
+    weight = particle_density * np.pi / 6.0 * particle_diameter ** 3 * GRAVITY
+    return f_max / weight
+
+
+def resolve_run_file(path):
+    """The HDF5 file of a case folder (``<case>/postProcessing/cfdDem.h5``) or the file itself."""
+    path = str(path)
+    if os.path.isdir(path):
+        candidate = os.path.join(path, RUN_FILE_IN_CASE)
+        if not os.path.exists(candidate):
+            raise AnalysisInputError(candidate, "no such file (the case folder has no run output; "
+                                                "run the case first or give the .h5 file)")
+        return candidate
+    if not os.path.exists(path):
+        raise AnalysisInputError(path, "no such file or folder")
+    return path
+
+
+@dataclass
+class CellGrid:
+    """Structured (x, z) grid of the gas cells. ``x``/``z``: cell-centre coordinates of the
+    columns/rows in analysis coordinates; ``x_edges``/``z_edges``: cell faces;
+    ``index``: for each mesh cell its (row, column)."""
+    x: np.ndarray
+    z: np.ndarray
+    x_edges: np.ndarray
+    z_edges: np.ndarray
+    row_of_cell: np.ndarray
+    column_of_cell: np.ndarray
+
+    @property
+    def shape(self):
+        return (len(self.z), len(self.x))
+
+    @property
+    def cell_areas(self):
+        """Area of each (row, column) cell in the x-z plane (m^2)."""
+        return np.outer(np.diff(self.z_edges), np.diff(self.x_edges))
+
+    def to_grid(self, cell_values):
+        """Cell values (nCells) as a (rows, columns) array; NaN where the grid has no cell."""
+        total = np.zeros(self.shape)
+        count = np.zeros(self.shape)
+        np.add.at(total, (self.row_of_cell, self.column_of_cell), cell_values)
+        np.add.at(count, (self.row_of_cell, self.column_of_cell), 1.0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def _unique_coordinates(values, tolerance):
+    """Sorted distinct values, merging those closer than ``tolerance``."""
+    ordered = np.sort(values)
+    keep = np.concatenate(([True], np.diff(ordered) > tolerance))
+    groups = np.cumsum(keep) - 1
+    return np.array([ordered[groups == g].mean() for g in range(groups[-1] + 1)])
+
+
+def _faces(centres, low, high):
+    """Faces between sorted centres, the outer ones at ``low``/``high`` (or mirrored)."""
+    if len(centres) == 1:
+        return np.array([low, high])
+    mid = 0.5 * (centres[1:] + centres[:-1])
+    first = low if low is not None else centres[0] - (mid[0] - centres[0])
+    last = high if high is not None else centres[-1] + (centres[-1] - mid[-1])
+    return np.concatenate(([first], mid, [last]))
+
+
+def build_cell_grid(cell_centres, x_origin, z_origin, domain_min=None, domain_max=None):
+    """Map the cell centres (nCells x 3) to a structured (x, z) grid (see :class:`CellGrid`)."""
+    xs, zs = cell_centres[:, 0], cell_centres[:, 2]
+    span = max(np.ptp(xs), np.ptp(zs), 1e-12)
+    tolerance = 1e-6 * span
+    x_columns = _unique_coordinates(xs, tolerance)
+    z_rows = _unique_coordinates(zs, tolerance)
+    column = np.clip(np.searchsorted(x_columns, xs - tolerance), 0, len(x_columns) - 1)
+    row = np.clip(np.searchsorted(z_rows, zs - tolerance), 0, len(z_rows) - 1)
+    x_low = domain_min[0] if domain_min is not None else None
+    x_high = domain_max[0] if domain_max is not None else None
+    z_low = domain_min[2] if domain_min is not None else None
+    z_high = domain_max[2] if domain_max is not None else None
+    x_edges = _faces(x_columns, x_low, x_high)
+    z_edges = _faces(z_rows, z_low, z_high)
+    return CellGrid(x=x_columns - x_origin, z=z_rows - z_origin,
+                    x_edges=x_edges - x_origin, z_edges=z_edges - z_origin,
+                    row_of_cell=row, column_of_cell=column)
+
+
+@dataclass
+class ParticleSnapshot:
+    """Particles of one snapshot, sorted by id, in analysis coordinates."""
+    time: float
+    id: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    radius: np.ndarray
+
+
+@dataclass
+class Run:
+    """A run read from its HDF5 file (SI units, analysis coordinates).
+
+    ``voidage`` is (nSnapshots, rows, columns) on ``grid``; particles are read on demand by
+    :meth:`particles` (they can be large)."""
+    path: str
+    parameters: dict
+    distributor_height: float
+    x_origin: float
+    width: float
+    height: float
+    grid: CellGrid
+    series_time: np.ndarray
+    pressure_drop: np.ndarray
+    probe_voidage: np.ndarray
+    snapshot_time: np.ndarray
+    voidage: np.ndarray
+    snapshot_names: list = field(default_factory=list)
+    band_scale: float = 1.0   # A3/A4 bands x this (a reduced bed's analysisScale, SPEC 5)
+
+    @property
+    def hamaker_constant(self):
+        return _float_or_none(self.parameters.get("hamakerConstant"))
+
+    @property
+    def superficial_velocity(self):
+        return _float_or_none(self.parameters.get("superficialVelocity"))
+
+    @property
+    def bond(self):
+        h = self.hamaker_constant
+        d = _float_or_none(self.parameters.get("particleDiameter"))
+        rho = _float_or_none(self.parameters.get("particleDensity"))
+        if h is None or d is None or rho is None:
+            return None
+        return float(bond_number(h, d, rho))
+
+    def particles(self, k):
+        """The particles of snapshot ``k`` (sorted by id), positions in analysis coordinates."""
+        name = self.snapshot_names[k]
+        with _open(self.path) as f:
+            group = f"/snapshots/{name}/particles"
+            ids = _dataset(f, self.path, group + "/id", ndim=1).astype(np.int64)
+            n = len(ids)
+            position = _dataset(f, self.path, group + "/position", shape=(n, 3))
+            velocity = _dataset(f, self.path, group + "/velocity", shape=(n, 3))
+            radius = _dataset(f, self.path, group + "/radius", shape=(n,))
+        order = np.argsort(ids, kind="stable")
+        position = position[order].copy()
+        position[:, 0] -= self.x_origin
+        position[:, 2] -= self.distributor_height
+        return ParticleSnapshot(float(self.snapshot_time[k]), ids[order], position,
+                                velocity[order], radius[order])
+
+    def has_particles(self, k):
+        name = self.snapshot_names[k]
+        with _open(self.path) as f:
+            return f"/snapshots/{name}/particles/position" in f
+
+
+def _float_or_none(value):
+    if value is None:
+        return None
+    try:
+        return float(np.asarray(value).reshape(-1)[0])
+    except (TypeError, ValueError):
+        return None
+
+
+def _decode(value):
+    if isinstance(value, bytes):
+        return value.decode("utf-8", "replace")
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "SO":
+            items = [_decode(v) for v in value.reshape(-1)]
+            return items[0] if len(items) == 1 else items
+        return value.tolist() if value.size > 1 else value.reshape(-1)[0].item()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+class _open:
+    """``h5py.File`` opened read-only, with its failures as :class:`AnalysisInputError`."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def __enter__(self):
+        if not os.path.exists(self.path):
+            raise AnalysisInputError(self.path, "no such file")
+        with open(self.path, "rb") as raw:
+            signature = raw.read(8)
+        if signature != b"\x89HDF\r\n\x1a\n":
+            # HDF5 also allows a user block before the signature; h5py decides in that case.
+            if not h5py.is_hdf5(self.path):
+                raise AnalysisInputError(self.path, "not an HDF5 file (no HDF5 signature)")
+        try:
+            self.file = h5py.File(self.path, "r")
+        except OSError as error:
+            raise AnalysisInputError(self.path, f"unreadable HDF5 file (truncated or corrupt?): {error}")
+        return self.file
+
+    def __exit__(self, *exc):
+        self.file.close()
+        return False
+
+
+def _dataset(f, path, name, ndim=None, shape=None):
+    """Read dataset ``name`` as a float/int array, checking it exists and has the right shape."""
+    if name not in f:
+        raise AnalysisInputError(path, f"missing dataset {name} (see docs/hdf5-output.md)")
+    try:
+        data = f[name][()]
+    except (OSError, KeyError, ValueError) as error:
+        raise AnalysisInputError(path, f"dataset {name} is unreadable (truncated file?): {error}")
+    data = np.asarray(data)
+    if ndim is not None and data.ndim != ndim:
+        raise AnalysisInputError(path, f"dataset {name} has {data.ndim} dimensions, expected {ndim}")
+    if shape is not None:
+        if data.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, data.shape)):
+            raise AnalysisInputError(path, f"dataset {name} has shape {data.shape}, expected "
+                                           f"{tuple('n' if s is None else s for s in shape)}")
+    return data
+
+
+def load_run(path, distributor_height=None, band_scale=None):
+    """Read a run (case folder or .h5 file) into a :class:`Run`.
+
+    ``distributor_height`` (m, mesh z of the plate) overrides the file's ``distributorHeight``."""
+    path = resolve_run_file(path)
+    try:
+        with _open(path) as f:
+            run = _read_run(f, path, distributor_height)
+    except AnalysisInputError:
+        raise
+    except (OSError, KeyError, RuntimeError) as error:
+        raise AnalysisInputError(path, f"unreadable HDF5 content (truncated or corrupt?): {error}")
+    if band_scale is not None:
+        if not band_scale > 0:
+            raise AnalysisInputError(path, f"the band scale is {band_scale}; it must be > 0")
+        run.band_scale = float(band_scale)
+    return run
+
+
+def _read_run(f, path, distributor_height):
+    parameters = {}
+    if "parameters" in f:
+        parameters = {key: _decode(value) for key, value in f["parameters"].attrs.items()}
+    centres = _dataset(f, path, "/mesh/cellCentres", shape=(None, 3))
+    if len(centres) == 0:
+        raise AnalysisInputError(path, "dataset /mesh/cellCentres is empty")
+    series_time = _dataset(f, path, "/series/time", ndim=1)
+    n_steps = len(series_time)
+    pressure_drop = _dataset(f, path, "/series/pressureDrop", shape=(n_steps,))
+    probe_voidage = _dataset(f, path, "/series/probeVoidage", shape=(n_steps,))
+    snapshot_time = _dataset(f, path, "/snapshots/time", ndim=1)
+
+    domain_min = np.asarray(parameters["domainMin"], float) if "domainMin" in parameters else None
+    domain_max = np.asarray(parameters["domainMax"], float) if "domainMax" in parameters else None
+    if distributor_height is None:
+        distributor_height = _float_or_none(parameters.get("distributorHeight"))
+    if distributor_height is None:
+        distributor_height = DEFAULT_DISTRIBUTOR_HEIGHT
+    grid0 = build_cell_grid(centres, 0.0, 0.0, domain_min, domain_max)
+    x_origin = grid0.x_edges[0]
+    grid = build_cell_grid(centres, x_origin, distributor_height, domain_min, domain_max)
+    width = grid.x_edges[-1] - grid.x_edges[0]
+    height = grid.z_edges[-1]
+
+    names = sorted(key for key in f["snapshots"].keys() if key.isdigit()) if "snapshots" in f else []
+    if len(names) < len(snapshot_time):
+        raise AnalysisInputError(path, f"/snapshots/time lists {len(snapshot_time)} snapshots but "
+                                       f"only {len(names)} snapshot groups exist")
+    names = names[:len(snapshot_time)]
+    n_cells = len(centres)
+    voidage = np.empty((len(names),) + grid.shape)
+    for k, name in enumerate(names):
+        cells = _dataset(f, path, f"/snapshots/{name}/gas/voidage", shape=(n_cells,))
+        voidage[k] = grid.to_grid(cells)
+    return Run(path=path, parameters=parameters, distributor_height=float(distributor_height),
+               x_origin=float(x_origin), width=float(width), height=float(height), grid=grid,
+               series_time=series_time.astype(float), pressure_drop=pressure_drop.astype(float),
+               probe_voidage=probe_voidage.astype(float), snapshot_time=snapshot_time.astype(float),
+               voidage=voidage, snapshot_names=names,
+               band_scale=_float_or_none(parameters.get("analysisScale")) or 1.0)

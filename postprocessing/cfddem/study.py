@@ -1,0 +1,217 @@
+"""Plots of a parameter study (the paper's Figures 5, 6, 8 and 10), ``cfdDemStudyPlots``.
+
+A study folder holds one sub-folder per run, each with ``postProcessing/analysis/analysis.json``
+(from ``cfdDemAnalyse``) or with the run's HDF5 file (``postProcessing/cfdDem.h5`` or a
+``*.h5`` in the folder), which is analysed first. Every run is placed by its Hamaker constant
+H, superficial velocity U_g and Bond number (SPEC section 2, from ``analysis.json``'s ``run``).
+
+- Figure 5: voidage PDFs for each H at one U_g (default 0.9 m/s, else the highest present).
+- Figure 6: coalescence / break-up frequency ratio against Bo (default U_g 0.7 m/s).
+- Figure 8: bubble diameter in the four bands against Bo with 95 % CI (default 0.9 m/s).
+- Figure 10: rise velocity in the two bands against Bo (default 0.9 m/s).
+- Emulsion voidage and mean particle speed against Bo, one line per U_g.
+``--U`` picks the velocity of Figures 5, 6, 8, 10; where the preferred one is absent the highest
+present is used. ``study.json`` has the table of runs.
+
+    cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR]
+"""
+import argparse
+import glob
+import json
+import os
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .analyse import analyse_to_folder, write_json  # noqa: E402
+from .run import AnalysisInputError, RUN_FILE_IN_CASE  # noqa: E402
+
+ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
+PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
+
+
+def collect_runs(study):
+    """(sub-folder name, analysis summary) of each run of the study folder."""
+    if not os.path.isdir(study):
+        raise AnalysisInputError(study, "no such study folder")
+    runs = []
+    for name in sorted(os.listdir(study)):
+        folder = os.path.join(study, name)
+        if not os.path.isdir(folder):
+            continue
+        json_path = os.path.join(folder, ANALYSIS_IN_RUN)
+        if not os.path.isfile(json_path):
+            h5 = os.path.join(folder, RUN_FILE_IN_CASE)
+            candidates = [h5] if os.path.isfile(h5) else sorted(glob.glob(os.path.join(folder, "*.h5")))
+            if not candidates:
+                continue
+            analyse_to_folder(candidates[0], os.path.dirname(json_path), plots=False)
+        try:
+            with open(json_path) as f:
+                summary = json.load(f)
+            run = summary["run"]
+        except (OSError, ValueError, KeyError) as error:
+            raise AnalysisInputError(json_path, f"not an analysis.json of cfdDemAnalyse: {error}")
+        for section in ("voidage_pdf", "solid_velocity", "bubble_diameter", "bubble_rise_velocity",
+                        "bubble_events", "pressure_drop"):
+            if section not in summary:
+                raise AnalysisInputError(json_path, f"has no '{section}' section (rerun cfdDemAnalyse)")
+        for key in ("hamaker_constant", "superficial_velocity", "bond_number"):
+            if run.get(key) is None:
+                raise AnalysisInputError(json_path, f"run.{key} is missing (the run's HDF5 "
+                                                    "/parameters lack it)")
+        runs.append((name, summary))
+    if not runs:
+        raise AnalysisInputError(study, "no run sub-folders with analysis.json or a .h5 file")
+    return runs
+
+
+def pick_velocity(runs, preferred):
+    """``preferred`` if some run has it (to 1e-6 m/s), else the highest present."""
+    velocities = sorted({round(s["run"]["superficial_velocity"], 6) for _, s in runs})
+    for u in velocities:
+        if abs(u - preferred) < 1e-6:
+            return u
+    return velocities[-1]
+
+
+def at_velocity(runs, u):
+    chosen = [s for _, s in runs if abs(s["run"]["superficial_velocity"] - u) < 1e-6]
+    return sorted(chosen, key=lambda s: s["run"]["bond_number"])
+
+
+def study_table(runs):
+    table = []
+    for name, s in runs:
+        run = s["run"]
+        table.append({
+            "run": name, "hamaker_constant": run["hamaker_constant"],
+            "superficial_velocity": run["superficial_velocity"], "bond_number": run["bond_number"],
+            "emulsion_voidage": s["voidage_pdf"]["emulsion_voidage"],
+            "bubble_peak_voidage": s["voidage_pdf"]["bubble_peak_voidage"],
+            "mean_particle_speed": s["solid_velocity"]["mean_particle_speed"],
+            "bubble_diameter": [{k: b[k] for k in ("centre", "n", "mean", "ci95")}
+                                for b in s["bubble_diameter"]["bands"]],
+            "bubble_rise_velocity": [{k: b[k] for k in ("centre", "n", "mean", "ci95")}
+                                     for b in s["bubble_rise_velocity"]["bands"]],
+            "coalescence_frequency": s["bubble_events"]["coalescence_frequency"],
+            "breakup_frequency": s["bubble_events"]["breakup_frequency"],
+            "frequency_ratio": s["bubble_events"]["frequency_ratio"],
+            "dominant_frequency": s["pressure_drop"]["dominant_frequency"]})
+    return table
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _band_plot(summaries, key, scale, ylabel, title, path):
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    n_bands = len(summaries[0][key]["bands"])
+    for i in range(n_bands):
+        bo, mean, ci = [], [], []
+        for s in summaries:
+            band = s[key]["bands"][i]
+            if band["mean"] is not None:
+                bo.append(s["run"]["bond_number"])
+                mean.append(scale * band["mean"])
+                ci.append(scale * (band["ci95"] or 0.0))
+        centre = summaries[0][key]["bands"][i]["centre"]
+        ax.errorbar(bo, mean, yerr=ci, fmt="o-", capsize=4, label=f"{100 * centre:.1f} cm")
+    ax.set_xlabel("Bond number Bo [-]")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    ax.legend(title="band centre")
+    return _save(fig, path)
+
+
+def study_plots(runs, out_dir, velocity=None):
+    """The figures; returns {figure: (velocity used, path)}."""
+    choice = {fig: (velocity if velocity is not None else pick_velocity(runs, preferred))
+              for fig, preferred in PREFERRED_VELOCITY.items()}
+    made = {}
+
+    u = choice["figure5"]
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for s in at_velocity(runs, u):
+        pdf = s["voidage_pdf"]
+        ax.plot(pdf["bin_centres"], pdf["density"], label=f"H = {s['run']['hamaker_constant']:.3g} J")
+    ax.set_xlabel("voidage [-]")
+    ax.set_ylabel("probability density [-]")
+    ax.set_title(f"Figure 5: probe voidage PDF, U_g = {u} m/s", fontsize=9)
+    ax.legend()
+    made["figure5"] = (u, _save(fig, os.path.join(out_dir, "figure5_voidage_pdf.png")))
+
+    u = choice["figure6"]
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    points = [(s["run"]["bond_number"], s["bubble_events"]["frequency_ratio"]) for s in at_velocity(runs, u)
+              if s["bubble_events"]["frequency_ratio"] is not None]
+    if points:
+        ax.plot(*zip(*points), "o-")
+    ax.set_xlabel("Bond number Bo [-]")
+    ax.set_ylabel("coalescence / break-up frequency [-]")
+    ax.set_title(f"Figure 6: frequency ratio, U_g = {u} m/s", fontsize=9)
+    made["figure6"] = (u, _save(fig, os.path.join(out_dir, "figure6_frequency_ratio.png")))
+
+    u = choice["figure8"]
+    made["figure8"] = (u, _band_plot(at_velocity(runs, u), "bubble_diameter", 100.0, "bubble diameter [cm]",
+                                     f"Figure 8: bubble diameter (95 % CI), U_g = {u} m/s",
+                                     os.path.join(out_dir, "figure8_bubble_diameter.png")))
+    u = choice["figure10"]
+    made["figure10"] = (u, _band_plot(at_velocity(runs, u), "bubble_rise_velocity", 1.0,
+                                      "bubble rise velocity [m/s]",
+                                      f"Figure 10: bubble rise velocity (95 % CI), U_g = {u} m/s",
+                                      os.path.join(out_dir, "figure10_rise_velocity.png")))
+
+    velocities = sorted({round(s["run"]["superficial_velocity"], 6) for _, s in runs})
+    for key, getter, ylabel, name in (
+            ("emulsion_voidage", lambda s: s["voidage_pdf"]["emulsion_voidage"], "emulsion voidage [-]",
+             "emulsion_voidage.png"),
+            ("mean_particle_speed", lambda s: s["solid_velocity"]["mean_particle_speed"],
+             "mean particle speed [m/s]", "mean_particle_speed.png")):
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for u in velocities:
+            points = [(s["run"]["bond_number"], getter(s)) for s in at_velocity(runs, u) if getter(s) is not None]
+            if points:
+                ax.plot(*zip(*points), "o-", label=f"U_g = {u} m/s")
+        ax.set_xlabel("Bond number Bo [-]")
+        ax.set_ylabel(ylabel)
+        ax.legend()
+        made[key] = (None, _save(fig, os.path.join(out_dir, name)))
+    return made
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="cfdDemStudyPlots", description="the paper's figures "
+                                     "from the runs of a study folder")
+    parser.add_argument("study", help="folder with one sub-folder per run")
+    parser.add_argument("--U", type=float, default=None,
+                        help="superficial velocity (m/s) of Figures 5, 6, 8, 10 (default 0.9 for "
+                             "5, 8, 10 and 0.7 for 6, else the highest present)")
+    parser.add_argument("--out", help="output folder (default the study folder)")
+    args = parser.parse_args(argv)
+    runs = collect_runs(args.study)
+    if args.U is not None and not at_velocity(runs, args.U):
+        present = sorted({s["run"]["superficial_velocity"] for _, s in runs})
+        raise AnalysisInputError(args.study, f"no run at U_g = {args.U} m/s (present: {present})")
+    out_dir = args.out or args.study
+    os.makedirs(out_dir, exist_ok=True)
+    made = study_plots(runs, out_dir, args.U)
+    write_json({"format": "cfdDem-study-1",
+                "figures": {k: {"superficial_velocity": u, "file": os.path.basename(p)} for k, (u, p) in made.items()},
+                "runs": study_table(runs),
+                "units": {"hamaker_constant": "J", "superficial_velocity": "m/s", "bond_number": "-",
+                          "emulsion_voidage": "-", "mean_particle_speed": "m/s",
+                          "bubble_diameter[].centre": "m", "bubble_diameter[].mean/ci95": "m",
+                          "bubble_rise_velocity[].centre": "m", "bubble_rise_velocity[].mean/ci95": "m/s",
+                          "coalescence_frequency": "1/s", "breakup_frequency": "1/s",
+                          "frequency_ratio": "-", "dominant_frequency": "Hz"}},
+               os.path.join(out_dir, "study.json"))
+    print(f"{len(runs)} runs; wrote study.json and the figures in {out_dir}")
+    for k, (u, p) in made.items():
+        print(f"  {os.path.basename(p)}" + ("" if u is None else f" (U_g = {u} m/s)"))
+    return 0

@@ -1,0 +1,76 @@
+"""cfdDemAnalyse on a synthetic case folder: analysis.json (every analysis, with units) and the
+plots (SPEC section 6)."""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+import synthetic
+
+
+class AnalyseCli(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.case = os.path.join(cls.tmp.name, "case")
+        synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6}).write(
+            os.path.join(cls.case, "postProcessing", "cfdDem.h5"))
+        cls.result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                     cls.case, "--window", "0.5"],
+                                    capture_output=True, text=True, timeout=300)
+        cls.out = os.path.join(cls.case, "postProcessing", "analysis")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def summary(self):
+        with open(os.path.join(self.out, "analysis.json")) as f:
+            return json.load(f)
+
+    def test_exit_status_and_human_summary(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+        self.assertIn("A6 pressure-drop dominant frequency 7.", self.result.stdout)
+
+    def test_json_has_every_analysis(self):
+        s = self.summary()
+        self.assertEqual(s["format"], "cfdDem-analysis-1")
+        self.assertAlmostEqual(s["run"]["bond_number"], 34.87, delta=0.01)
+        self.assertEqual(s["run"]["superficial_velocity"], 0.6)
+        self.assertLess(abs(s["voidage_pdf"]["emulsion_voidage"] - 0.45), 0.011)
+        self.assertLess(abs(s["voidage_pdf"]["bubble_peak_voidage"] - 0.97), 0.011)
+        self.assertEqual(len(s["solid_velocity"]["ux"]), 80)
+        self.assertEqual(len(s["solid_velocity"]["ux"][0]), 20)
+        self.assertLessEqual(s["solid_velocity"]["window_end"] - s["solid_velocity"]["window_start"], 0.5 + 1e-9)
+        self.assertGreater(s["solid_velocity"]["mean_particle_speed"], 0.0)
+        self.assertEqual(len(s["bubble_diameter"]["bands"]), 4)
+        self.assertLess(abs(s["bubble_rise_velocity"]["bands"][0]["mean"] - 0.48), 0.01)
+        self.assertEqual(s["bubble_events"]["coalescences"], 0)
+        self.assertLess(abs(s["pressure_drop"]["dominant_frequency"] - 7.6), 0.1)
+        for key in ("pressure_drop.dominant_frequency", "bubble_diameter.bands[].mean/std/ci95",
+                    "solid_velocity.mean_particle_speed", "bubble_events.frequency_ratio"):
+            self.assertIn(key, s["units"])
+
+    def test_plots(self):
+        for png in ("voidage_pdf.png", "solid_velocity.png", "bubble_diameter.png",
+                    "bubble_rise_velocity.png", "bubble_events.png", "pressure_spectrum.png",
+                    "bubble_snapshots.png"):
+            path = os.path.join(self.out, png)
+            self.assertTrue(os.path.isfile(path) and os.path.getsize(path) > 1000, png)
+
+    def test_distributor_option_moves_the_heights(self):
+        out = os.path.join(self.tmp.name, "shifted")
+        result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                 self.case, "--distributor", "0.0", "--out", out],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(out, "analysis.json")) as f:
+            shifted = json.load(f)
+        self.assertEqual(shifted["run"]["distributor_height"], 0.0)
+        first = self.summary()["bubble_diameter"]["bands"][0]["n"]
+        self.assertNotEqual(shifted["bubble_diameter"]["bands"][0]["n"], first)
+
+
+if __name__ == "__main__":
+    unittest.main()

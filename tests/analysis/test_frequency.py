@@ -1,0 +1,47 @@
+"""A6: dominant frequency of a pressure-drop signal (SPEC section 6, paper Table 4)."""
+import unittest
+
+import numpy as np
+
+import synthetic  # noqa: F401
+from cfddem.frequency import dominant_frequency
+
+
+def signal(frequency, duration=20.0, dt=5e-4, noise=20.0, seed=3):
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, duration, dt)
+    p = 1000.0 + 5.0 * t + 50.0 * np.sin(2 * np.pi * frequency * t + 0.3) + rng.normal(0, noise, t.size)
+    return t, p
+
+
+class DominantFrequency(unittest.TestCase):
+    def test_7_6_hz_with_noise_and_drift(self):
+        t, p = signal(7.6)
+        self.assertLess(abs(dominant_frequency(t, p).dominant_frequency - 7.6), 0.1)
+
+    def test_another_frequency(self):
+        t, p = signal(11.3, duration=15.0)
+        self.assertLess(abs(dominant_frequency(t, p).dominant_frequency - 11.3), 0.1)
+
+    def test_slow_drift_below_the_cut_off_is_ignored(self):
+        t, p = signal(7.8)
+        p = p + 400.0 * np.sin(2 * np.pi * 0.2 * t)
+        self.assertLess(abs(dominant_frequency(t, p).dominant_frequency - 7.8), 0.1)
+
+    def test_non_uniform_steps_are_resampled(self):
+        t, p = signal(7.6, dt=1e-3)
+        jitter = np.random.default_rng(4).uniform(-2e-4, 2e-4, t.size)
+        tj = t + jitter
+        pj = 1000.0 + 50.0 * np.sin(2 * np.pi * 7.6 * tj)
+        self.assertLess(abs(dominant_frequency(tj, pj).dominant_frequency - 7.6), 0.1)
+
+    def test_constant_signal_has_no_frequency(self):
+        t = np.arange(0.0, 5.0, 1e-3)
+        self.assertIsNone(dominant_frequency(t, np.full(t.size, 1000.0)).dominant_frequency)
+
+    def test_too_short_a_series_has_no_frequency(self):
+        self.assertIsNone(dominant_frequency(np.arange(5.0), np.ones(5)).dominant_frequency)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,75 @@
+"""cfdDemStudyPlots on a study of synthetic runs: the table with H, U_g and Bond number, the
+velocity each figure uses, and the figures (paper Figures 5, 6, 8, 10)."""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+import synthetic
+
+RUNS = {"SB20_U09": (0.0, 0.9, 0.45), "CSB30_U09": (3.6e-19, 0.9, 0.50),
+        "CSB45_U09": (9.7e-19, 0.9, 0.55), "CSB30_U06": (3.6e-19, 0.6, 0.48)}
+
+
+def study_cli(*args):
+    return subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemStudyPlots"), *args],
+                          capture_output=True, text=True, timeout=600)
+
+
+class StudyPlots(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.study = os.path.join(cls.tmp.name, "study")
+        for name, (h, u, emulsion) in RUNS.items():
+            run = synthetic.full_run({"hamakerConstant": h, "superficialVelocity": u}, emulsion_peak=emulsion)
+            run.series_time = run.series_time[:5000]
+            run.probe_voidage = run.probe_voidage[:5000]
+            run.pressure_drop = run.pressure_drop[:5000]
+            run.write(os.path.join(cls.study, name, "postProcessing", "cfdDem.h5"))
+        os.makedirs(os.path.join(cls.study, "notes"))          # no run: skipped
+        cls.result = study_cli(cls.study)
+        with open(os.path.join(cls.study, "study.json")) as f:
+            cls.summary = json.load(f)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_table(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+        rows = {row["run"]: row for row in self.summary["runs"]}
+        self.assertEqual(sorted(rows), sorted(RUNS))
+        self.assertAlmostEqual(rows["CSB45_U09"]["bond_number"], 93.95, delta=0.01)
+        self.assertEqual(rows["SB20_U09"]["bond_number"], 0.0)
+        for name, (h, u, emulsion) in RUNS.items():
+            self.assertEqual(rows[name]["superficial_velocity"], u)
+            self.assertLess(abs(rows[name]["emulsion_voidage"] - emulsion), 0.011)
+        self.assertTrue(os.path.isfile(os.path.join(self.study, "CSB30_U06", "postProcessing",
+                                                    "analysis", "analysis.json")))
+
+    def test_figure_velocities(self):
+        figures = self.summary["figures"]
+        self.assertEqual(figures["figure5"]["superficial_velocity"], 0.9)
+        self.assertEqual(figures["figure6"]["superficial_velocity"], 0.9)  # 0.7 absent: highest
+        for name in ("figure5_voidage_pdf.png", "figure6_frequency_ratio.png", "figure8_bubble_diameter.png",
+                     "figure10_rise_velocity.png", "emulsion_voidage.png", "mean_particle_speed.png"):
+            path = os.path.join(self.study, name)
+            self.assertTrue(os.path.isfile(path) and os.path.getsize(path) > 1000, name)
+
+    def test_chosen_velocity(self):
+        out = os.path.join(self.tmp.name, "u06")
+        result = study_cli(self.study, "--U", "0.6", "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(out, "study.json")) as f:
+            self.assertEqual(json.load(f)["figures"]["figure8"]["superficial_velocity"], 0.6)
+
+    def test_absent_velocity_is_an_error(self):
+        result = study_cli(self.study, "--U", "0.35", "--out", os.path.join(self.tmp.name, "x"))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn(f"cfdDemStudyPlots: error: {self.study}: no run at U_g = 0.35 m/s", result.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

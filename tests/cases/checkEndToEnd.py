@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Checks a `cases/bubblingBed/Allrun -size ci` run (tests/cases/endToEnd): the HDF5 file
+has a snapshot per 0.01 s and a series row per CFD step, the XDMF lists every snapshot, the
+plots exist, and analysis.json holds every figure of SPEC section 6 with plausible values.
+    checkEndToEnd.py <case>
+"""
+import json
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+
+case = sys.argv[1]
+failures = []
+
+
+def check(label, ok, detail=""):
+    print(f"CHECK {label}: {'PASS' if ok else 'FAIL'} {detail}")
+    if not ok:
+        failures.append(label)
+
+
+def number(value):
+    return isinstance(value, (int, float)) and math.isfinite(value)
+
+
+h5 = os.path.join(case, "postProcessing", "cfdDem.h5")
+with h5py.File(h5, "r") as f:
+    steps = len(f["series/time"])
+    snapshots = list(f["snapshots/time"][:])
+    p = f["parameters"].attrs
+    n, d, rho = p["nParticles"], p["particleDiameter"], p["particleDensity"]
+    lo, hi = p["domainMin"], p["domainMax"]
+    weight = n * rho * math.pi / 6 * d**3 * 9.81 / ((hi[0] - lo[0]) * (hi[1] - lo[1]))
+    ids = f["snapshots/%06d/particles/id" % (len(snapshots) - 1)][:]
+check("series rows: one per CFD step of 0.3 s", steps == 6000, f"{steps}")
+check("snapshots every 0.01 s from 0 to 0.3 s", np.allclose(snapshots, np.arange(31) * 0.01), f"{len(snapshots)}")
+check("every particle in the last snapshot", len(np.unique(ids)) == n == 4950, f"{len(np.unique(ids))} of {n}")
+xmf = open(os.path.join(case, "postProcessing", "cfdDem.xmf")).read()
+check("XDMF lists every snapshot of gas and particles", xmf.count("<Time Value=") == 2 * len(snapshots))
+
+out = os.path.join(case, "postProcessing", "analysis")
+plots = ["voidage_pdf", "solid_velocity", "bubble_diameter", "bubble_rise_velocity", "bubble_events",
+         "pressure_spectrum", "bubble_snapshots"]
+missing = [name for name in plots if not os.path.isfile(os.path.join(out, name + ".png"))]
+check("the analysis plots", not missing, f"missing {missing}" if missing else "")
+check("bed.png", os.path.isfile(os.path.join(case, "bed.png")))
+
+a = json.load(open(os.path.join(out, "analysis.json")))
+run = a["run"]
+check("run parameters: H 0, U_g 0.6, Bo 0", run["hamaker_constant"] == 0 and
+      abs(run["superficial_velocity"] - 0.6) < 1e-12 and run["bond_number"] == 0)
+check("band scale = settled height / 0.085 m", 0.1 < run["band_scale"] < 0.2, f"{run['band_scale']}")
+pdf = a["voidage_pdf"]
+check("A1 emulsion peak of a packed emulsion", number(pdf["emulsion_peak_voidage"])
+      and 0.35 < pdf["emulsion_peak_voidage"] < 0.6, f"{pdf['emulsion_peak_voidage']}")
+check("A1 bubble peak above the bubble threshold", number(pdf["bubble_peak_voidage"])
+      and pdf["bubble_peak_voidage"] > 0.8, f"{pdf['bubble_peak_voidage']}")
+check("A1 emulsion voidage", number(pdf["emulsion_voidage"]) and 0.35 < pdf["emulsion_voidage"] < 0.7)
+v = a["solid_velocity"]
+check("A2 20 x 80 grid", len(v["ux"]) == 80 and all(len(row) == 20 for row in v["ux"]))
+check("A2 mean particle speed", number(v["mean_particle_speed"]) and 0.01 < v["mean_particle_speed"] < 1,
+      f"{v['mean_particle_speed']} m/s")
+bands = a["bubble_diameter"]["bands"]
+check("A3 four bands", len(bands) == 4)
+seen = [b for b in bands if b["n"] > 0]
+check("A3 bubbles in at least two bands, diameters of mm to cm", len(seen) >= 2 and
+      all(number(b["mean"]) and 0.002 < b["mean"] < 0.03 for b in seen), f"{[(b['n'], b['mean']) for b in bands]}")
+rise = a["bubble_rise_velocity"]["bands"]
+check("A4 two bands, a rise velocity in one at least", len(rise) == 2 and any(number(b["mean"]) for b in rise))
+events = a["bubble_events"]
+check("A5 event counts and frequencies", all(k in events for k in
+      ("coalescences", "breakups", "coalescence_frequency", "breakup_frequency", "frequency_ratio")))
+dp = a["pressure_drop"]
+check("A6 a dominant frequency", number(dp["dominant_frequency"]) and 0.5 < dp["dominant_frequency"] < 50,
+      f"{dp['dominant_frequency']} Hz")
+check("mean pressure drop = bed weight per area within 10 %", abs(dp["mean"] / weight - 1) < 0.10,
+      f"{dp['mean']:.1f} Pa against {weight:.1f} Pa")
+sys.exit(1 if failures else 0)
