@@ -13,7 +13,7 @@ import numpy as np
 
 from . import bubbles as bubble_analysis
 from .frequency import dominant_frequency
-from .run import load_run
+from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
 from .voidage_pdf import analyse_voidage_pdf
 
@@ -181,16 +181,7 @@ def argument_parser():
     parser = argparse.ArgumentParser(prog="cfdDemAnalyse", description=__doc__.split("\n\n")[0])
     parser.add_argument("source", help="case folder (reads postProcessing/cfdDem.h5) or .h5 file")
     parser.add_argument("--out", help="output folder (default <case>/postProcessing/analysis)")
-    parser.add_argument("--window", type=float, default=DEFAULT_WINDOW,
-                        help="A2 averaging window: the last SECONDS of the run (default 1)")
-    parser.add_argument("--start", type=float, default=0.0,
-                        help="ignore series and gas snapshots before this time (s), the start-up")
-    parser.add_argument("--distributor", type=float, default=None,
-                        help="mesh z of the distributor plate (m); default the file's "
-                             "distributorHeight, else 0.0024")
-    parser.add_argument("--band-scale", type=float, default=None,
-                        help="multiply the A3/A4 band heights and widths (default the file's "
-                             "analysisScale, else 1: the paper's bands)")
+    add_run_options(parser)
     return parser
 
 

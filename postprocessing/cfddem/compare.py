@@ -20,7 +20,7 @@ from . import bubbles as bubble_analysis
 from .analyse import analyse_run, write_json
 from .frequency import dominant_frequency
 from .reference import read_reference, reference_from_analysis
-from .run import load_run
+from .run import add_run_options, load_run_of
 from .solid_velocity import VelocityGrid, field_difference
 from .statistics import intervals_overlap
 from .voidage_pdf import analyse_voidage_pdf, l1_distance
@@ -213,12 +213,10 @@ def main(argv=None):
     parser.add_argument("ours", help="case folder or .h5 file of our run")
     parser.add_argument("reference", help="reference run: folder of CSV files or one .h5 file")
     parser.add_argument("--out", help="output folder (default <ours>/postProcessing/comparison)")
-    parser.add_argument("--window", type=float, default=1.0, help="A2 averaging window (s)")
-    parser.add_argument("--start", type=float, default=0.0, help="ignore our data before this time (s)")
-    parser.add_argument("--distributor", type=float, default=None, help="mesh z of our plate (m)")
+    add_run_options(parser)
     args = parser.parse_args(argv)
     reference = read_reference(args.reference)
-    run = load_run(args.ours, args.distributor)
+    run = load_run_of(args, args.ours)
     ours = reference_from_analysis(analyse_run(run, args.window, args.start))
     summary, sides = compare_data(ours, reference, run.width, run.band_scale)
     if args.out:

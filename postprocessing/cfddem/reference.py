@@ -194,17 +194,15 @@ def export_main(argv=None):
     """cfdDemExportReference <case or .h5> <out folder or .h5> [--start S] [--window S] [--distributor Z]"""
     import argparse
     from .analyse import analyse_run
-    from .run import load_run
+    from .run import add_run_options, load_run_of
     parser = argparse.ArgumentParser(prog="cfdDemExportReference",
                                      description="write a run's analysis data in the reference "
                                                  "format of docs/reference-format.md")
     parser.add_argument("source", help="case folder or .h5 file of a run")
     parser.add_argument("out", help="output folder (CSV files) or .h5 file")
-    parser.add_argument("--window", type=float, default=1.0, help="A2 averaging window (s)")
-    parser.add_argument("--start", type=float, default=0.0, help="ignore data before this time (s)")
-    parser.add_argument("--distributor", type=float, default=None, help="mesh z of the plate (m)")
+    add_run_options(parser)
     args = parser.parse_args(argv)
-    analysis = analyse_run(load_run(args.source, args.distributor), args.window, args.start)
+    analysis = analyse_run(load_run_of(args, args.source), args.window, args.start)
     out = write_reference(reference_from_analysis(analysis), args.out)
     print(f"wrote {out}")
     return 0

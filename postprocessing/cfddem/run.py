@@ -323,3 +323,24 @@ def _read_run(f, path, distributor_height):
                probe_voidage=probe_voidage.astype(float), snapshot_time=snapshot_time.astype(float),
                voidage=voidage, snapshot_names=names,
                band_scale=_float_or_none(parameters.get("analysisScale")) or 1.0)
+
+
+def add_run_options(parser):
+    """The options of every command that reads one of our runs (cfdDemAnalyse, cfdDemCompare,
+    cfdDemExportReference)."""
+    from .solid_velocity import DEFAULT_WINDOW
+    parser.add_argument("--window", type=float, default=DEFAULT_WINDOW,
+                        help="A2 averaging window: the last SECONDS of the run (default 1)")
+    parser.add_argument("--start", type=float, default=0.0,
+                        help="ignore series and gas snapshots before this time (s), the start-up")
+    parser.add_argument("--distributor", type=float, default=None,
+                        help="mesh z of the distributor plate (m); default the file's "
+                             "distributorHeight, else 0.0024")
+    parser.add_argument("--band-scale", type=float, default=None,
+                        help="multiply the A3/A4 band heights and widths (default the file's "
+                             "analysisScale, else 1: the paper's bands)")
+
+
+def load_run_of(args, source):
+    """:func:`load_run` with the options of :func:`add_run_options`."""
+    return load_run(source, args.distributor, args.band_scale)

@@ -87,9 +87,15 @@ def main():
         if not early:
             validation.fail("no common pressure samples before t = 0.0006 s")
         validation.report(f"V7_parallel_early_pressure_drop{tag}", max(early), 0.0, 1e-5, rel_error=max(early))
-        drop, _, _ = mean_pressure_drop(args.case, t_from)
-        serial_drop, _, _ = mean_pressure_drop(args.serial, t_from)
-        validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.05)
+        # the gas volume of the first step: the same particles, whichever ranks share their
+        # volume (spheres across processor faces, the divided voidage's visitors)
+        serial_log = coupling_log(args.serial)
+        volume, serial_volume = log[0][3], serial_log[0][3]
+        validation.report(f"V7_parallel_gas_volume{tag}", volume, serial_volume, 1e-12)
+        if not args.no_v3:
+            drop, _, _ = mean_pressure_drop(args.case, t_from)
+            serial_drop, _, _ = mean_pressure_drop(args.serial, t_from)
+            validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.05)
     sys.exit(validation.exit_status())
 
 

@@ -48,6 +48,8 @@ Foam::demCoupling::voidageModels::divided::divided
         positiveCount(dict.subOrEmptyDict("dividedCoeffs"), "nDirections")
     ),
     search_(mesh, polyMesh::FACE_PLANES),
+    localBounds_(mesh.points(), false),
+    visitorSeed_(0),
     inverseFaceArea_(1/mag(mesh.faceAreas()))
 {
     Info<< "    divided voidage: " << label(quadrature_.size())
@@ -210,14 +212,34 @@ void Foam::demCoupling::voidageModels::divided::addParticle
     }
     // Processor faces, or a particle centred on another processor: each
     // quadrature point located in the local mesh. Points beyond it belong to
-    // another processor (which received this particle too) or to a wall.
+    // another processor (which received this particle too) or to a wall. A
+    // visitor's walks start from the local cell of its centre clamped into
+    // this rank's bounds (box-shaped subdomains), walked to from the last
+    // visitor's (visitors come in DEM order, neighbours mostly): octree
+    // searches cost hundreds of cell tests on the slab meshes of beds.
+    label seed = centreCell;
+    if (seed < 0 && mesh_.nCells() > 0)
+    {
+        const vector inset(1e-6*localBounds_.span());
+        const point inside
+        (
+            min(max(centre, localBounds_.min() + inset), localBounds_.max() - inset)
+        );
+        seed = search_.findCell(inside, min(visitorSeed_, mesh_.nCells() - 1), false);
+        if (seed < 0)
+        {
+            seed = search_.findCell(inside, -1, true);
+        }
+        visitorSeed_ = max(seed, 0);
+    }
     for (const auto& u : quadrature_.unitPoints())
     {
         const point p = centre + radius*vector(u[0], u[1], u[2]);
-        const label celli = findCell(p, centreCell);
+        const label celli = findCell(p, seed);
         if (celli >= 0)
         {
             solidVolume[celli] += share;
+            seed = celli;
         }
     }
 }

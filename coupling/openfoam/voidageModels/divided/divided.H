@@ -50,6 +50,12 @@ class divided
 
     const meshSearch search_;
 
+    //- This rank's mesh bounds (not the global polyMesh::bounds())
+    const boundBox localBounds_;
+
+    //- Cell of the last visiting particle: the start of the next one's walk
+    mutable label visitorSeed_;
+
     //- 1/|S_f| of every face, for signed distances to face planes
     const scalarField inverseFaceArea_;
 
