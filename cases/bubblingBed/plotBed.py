@@ -28,13 +28,11 @@ if not times:
     sys.exit(f"plotBed: no written times in {case}")
 snaps = times[-6:]
 
-inlet = validation.read_columns(os.path.join(case, "postProcessing", "inletPressure", "0", "surfaceFieldValue.dat"))
-outlet = validation.read_columns(os.path.join(case, "postProcessing", "outletPressure", "0", "surfaceFieldValue.dat"))
+t, p_in, area = validation.patch_average(case, "inletPressure")
+_, p_out, _ = validation.patch_average(case, "outletPressure")
 coupling = validation.read_columns(os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat"))
-t = np.array([r[0] for r in inlet])
-dp = RHO * (np.array([r[1] for r in inlet]) - np.array([r[1] for r in outlet]))
-area = next(float(line.split(":")[1]) for line in open(
-    os.path.join(case, "postProcessing", "inletPressure", "0", "surfaceFieldValue.dat")) if line.startswith("# Area"))
+t = np.array(t)
+dp = RHO * (np.array(p_in) - np.array(p_out))
 mass = coupling[-1][2]
 weight = mass * G / area
 

@@ -17,18 +17,6 @@ G = 9.81
 RHO_GAS = 1.2  # constant/transportProperties (SPEC section 3)
 
 
-def patch_average(case, name):
-    """(times, values, area) of a surfaceFieldValue areaAverage(p) file."""
-    path = os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat")
-    area = None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# Area"):
-                area = float(line.split(":")[1])
-    rows = validation.read_columns(path)
-    return [r[0] for r in rows], [r[1] for r in rows], area
-
-
 def coupling_log(case):
     path = os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat")
     return validation.read_columns(path)
@@ -36,8 +24,8 @@ def coupling_log(case):
 
 def mean_pressure_drop(case, t_from):
     """Mean of rho (p_inlet - p_outlet) over t >= t_from, and the V3 reference."""
-    t, p_in, area = patch_average(case, "inletPressure")
-    _, p_out, _ = patch_average(case, "outletPressure")
+    t, p_in, area = validation.patch_average(case, "inletPressure")
+    _, p_out, _ = validation.patch_average(case, "outletPressure")
     drops = [RHO_GAS * (a - b) for ti, a, b in zip(t, p_in, p_out) if ti >= t_from]
     if not drops:
         validation.fail(f"{case}: no pressure samples after t = {t_from}")
@@ -80,8 +68,8 @@ def main():
         # the same physics: the pressure drop step by step over the first 12 steps, before
         # granular chaos amplifies round-off (the parallel DIC preconditioner differs from
         # the serial one at relTol 0.01: about 1e-6 seen), then V3's mean, within V3's tolerance
-        t_a, p_a, _ = patch_average(args.case, "inletPressure")
-        t_b, p_b, _ = patch_average(args.serial, "inletPressure")
+        t_a, p_a, _ = validation.patch_average(args.case, "inletPressure")
+        t_b, p_b, _ = validation.patch_average(args.serial, "inletPressure")
         early = [abs(a - b) / abs(b) for ta, a, tb, b in zip(t_a, p_a, t_b, p_b)
                  if abs(ta - tb) < 1e-12 and ta <= 0.0006]
         if not early:

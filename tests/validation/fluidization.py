@@ -32,13 +32,6 @@ ONSET = 0.97  # an increasing-branch point below this fraction of the packed fit
 WEN_YU = 0.155  # m/s, coupling/core's wenYuMinimumFluidization for the paper's beads
 
 
-def patch_average(case, name):
-    path = os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat")
-    area = next(float(line.split(":")[1]) for line in open(path) if line.startswith("# Area"))
-    rows = validation.read_columns(path)
-    return [r[0] for r in rows], [r[1] for r in rows], area
-
-
 def sweep(case):
     """The plateaus of sweep.dat: (t_start, t_end, U, branch)."""
     out = []
@@ -111,8 +104,8 @@ def settled_voidage(dump, width, thickness=0.0058, plate=DZ):
 
 def analyse(case):
     """The sweep's figures (a dict, fluidization.json's content)."""
-    t, p_in, area = patch_average(case, "inletPressure")
-    _, p_out, _ = patch_average(case, "outletPressure")
+    t, p_in, area = validation.patch_average(case, "inletPressure")
+    _, p_out, _ = validation.patch_average(case, "outletPressure")
     log = validation.read_columns(os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat"))
     mass = log[-1][2]
     gas = sum(r[3] for r in log) / len(log)

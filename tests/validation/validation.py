@@ -1,6 +1,7 @@
 """The VALIDATION line of SPEC section 7 checks (issue: coupled CFD-DEM), shared by the
 case scripts:  VALIDATION <name> measured=<x> reference=<y> rel_error=<e> tolerance=<t> PASS|FAIL
 """
+import os
 import sys
 
 results = []
@@ -31,6 +32,16 @@ def read_columns(path, comment="#"):
             if line and not line.startswith(comment):
                 rows.append([float(x) for x in line.replace("(", " ").replace(")", " ").split()])
     return rows
+
+
+def patch_average(case, name):
+    """(times, values, area) of the surfaceFieldValue areaAverage(p) function object `name`
+    (postProcessing/<name>/0/surfaceFieldValue.dat)."""
+    path = os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat")
+    with open(path) as f:
+        area = next(float(line.split(":")[1]) for line in f if line.startswith("# Area"))
+    rows = read_columns(path)
+    return [r[0] for r in rows], [r[1] for r in rows], area
 
 
 def fail(message):

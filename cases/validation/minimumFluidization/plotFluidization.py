@@ -47,8 +47,8 @@ sv = r.get("settled_voidage")
 ax.set_title(f"{r['particles']} beads" + (f", settled voidage {sv['mean']:.3f} (bulk {sv['bulk']:.3f})" if sv else ""))
 ax.legend(loc="lower right", fontsize=8)
 # the pressure drop against time, with the plateaus' averaging windows
-inlet = fluidization.patch_average(case, "inletPressure")
-outlet = fluidization.patch_average(case, "outletPressure")
+inlet = fluidization.validation.patch_average(case, "inletPressure")
+outlet = fluidization.validation.patch_average(case, "outletPressure")
 axt.plot(inlet[0], [fluidization.RHO_GAS * (a - b) - r["gas_column_Pa"] for a, b in zip(inlet[1], outlet[1])],
          lw=0.5, color="tab:grey")
 for p in r["plateaus"]:
