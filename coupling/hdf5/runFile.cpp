@@ -44,6 +44,24 @@ struct Handle
     }
 };
 
+// One attribute of an HDF5 object: n doubles (n = 1: a scalar), or a string
+herr_t writeAttribute(hid_t object, const std::string& name, const double* values, hsize_t n)
+{
+    Handle space{n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose};
+    Handle attribute{H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose};
+    return attribute.id < 0 ? -1 : H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, values);
+}
+
+herr_t writeAttribute(hid_t object, const std::string& name, const std::string& value)
+{
+    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+    Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(text.id, value.empty() ? 1 : value.size());
+    Handle attribute{H5Acreate2(object, name.c_str(), text.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    return attribute.id < 0 ? -1 : H5Awrite(attribute.id, text.id, value.c_str());
+}
+
 } // namespace
 
 RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames)
@@ -56,12 +74,7 @@ RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std
     file_ = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
     check(file_, "create the file (does its folder exist and is it writable?)");
 
-    Handle scalar{H5Screate(H5S_SCALAR), H5Sclose};
-    Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
-    const std::string format = "cfdDem-1";
-    H5Tset_size(text.id, format.size());
-    Handle attribute{H5Acreate2(file_, "format", text.id, scalar.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    check(H5Awrite(attribute.id, text.id, format.c_str()), "attribute /format");
+    check(writeAttribute(file_, "format", std::string("cfdDem-1")), "attribute /format");
 
     parameters_ = H5Gcreate2(file_, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     check(parameters_, "group /parameters");
@@ -108,31 +121,17 @@ void RunFile::check(long long status, const std::string& what) const
 
 void RunFile::setParameter(const std::string& name, double value)
 {
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    Handle attribute{H5Acreate2(parameters_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Aclose};
-    check(attribute.id, "parameter " + name);
-    check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, &value), "parameter " + name);
+    check(writeAttribute(parameters_, name, &value, 1), "parameter " + name);
 }
 
 void RunFile::setParameter(const std::string& name, const std::string& value)
 {
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(text.id, value.empty() ? 1 : value.size());
-    Handle attribute{H5Acreate2(parameters_, name.c_str(), text.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    check(attribute.id, "parameter " + name);
-    check(H5Awrite(attribute.id, text.id, value.empty() ? "" : value.c_str()), "parameter " + name);
+    check(writeAttribute(parameters_, name, value), "parameter " + name);
 }
 
 void RunFile::setParameter(const std::string& name, const std::array<double, 3>& value)
 {
-    const hsize_t three = 3;
-    Handle space{H5Screate_simple(1, &three, nullptr), H5Sclose};
-    Handle attribute{H5Acreate2(parameters_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Aclose};
-    check(attribute.id, "parameter " + name);
-    check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, value.data()), "parameter " + name);
+    check(writeAttribute(parameters_, name, value.data(), 3), "parameter " + name);
 }
 
 namespace {
@@ -269,12 +268,7 @@ void RunFile::writeSnapshot(double time, const ParticleRows& particles, const Ga
     const std::string name = "snapshots/" + snapshotName(snapshots());
     Handle group{H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
     check(group.id, "group /" + name);
-    {
-        Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-        Handle attribute{H5Acreate2(group.id, "time", H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
-                         H5Aclose};
-        check(H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, &time), "/" + name + " time");
-    }
+    check(writeAttribute(group.id, "time", &time, 1), "/" + name + " time");
     Handle p{H5Gcreate2(group.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
     check(p.id, "/" + name + "/particles");
     writeRows(p.id, "id", particles.id.data(), n, 1);
