@@ -29,9 +29,13 @@ std::array<double, 3> array3(const Foam::vector& v)
 } // namespace
 
 
-Foam::label Foam::demCoupling::runOutput::patch(const word& key) const
+Foam::label Foam::demCoupling::runOutput::patch
+(
+    const word& key,
+    const word& defaultName
+) const
 {
-    const word name(dict_.getOrDefault<word>(key, key == "inletPatch" ? "inlet" : "outlet"));
+    const word name(dict_.getOrDefault<word>(key, defaultName));
     const label patchi = U_.mesh().boundaryMesh().findPatchID(name);
     if (patchi < 0)
     {
@@ -97,8 +101,8 @@ Foam::demCoupling::runOutput::runOutput
             << " the CFD time step " << runTime.deltaTValue() << " s"
             << exit(FatalIOError);
     }
-    inletPatch_ = patch("inletPatch");
-    outletPatch_ = patch("outletPatch");
+    inletPatch_ = patch("inletPatch", "inlet");
+    outletPatch_ = patch("outletPatch", "outlet");
 
     const boundBox bounds(mesh.bounds());
     const scalar distributor(dict_.getOrDefault<scalar>("distributorHeight", 0));
@@ -147,7 +151,6 @@ Foam::demCoupling::runOutput::runOutput
     {
         FatalErrorInFunction << e.what() << exit(FatalError);
     }
-    nextSnapshot_ = label(std::floor(runTime.value()/interval_ + 0.5)) + 1;
     Info<< "HDF5 output: " << path << ", snapshots every " << interval_
         << " s, probe at " << probe << nl << endl;
 }
@@ -266,7 +269,10 @@ void Foam::demCoupling::runOutput::writeSnapshot()
     {
         gas.p.push_back(pk*rho_.value());
     }
-    file_->writeSnapshot(U_.mesh().time().value(), particles, gas);
+    const scalar t = U_.mesh().time().value();
+    file_->writeSnapshot(t, particles, gas);
+    // the next is due at the next multiple of the interval
+    nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
 }
 
 
@@ -297,7 +303,6 @@ void Foam::demCoupling::runOutput::write()
         if (runTime.value() >= nextSnapshot_*interval_ - 0.5*runTime.deltaTValue())
         {
             writeSnapshot();
-            nextSnapshot_ = label(std::floor(runTime.value()/interval_ + 0.5)) + 1;
         }
     }
     catch (const std::exception& e)

@@ -68,10 +68,11 @@ class runOutput
 
     // Private Member Functions
 
-        label patch(const word& key) const;
+        label patch(const word& key, const word& defaultName) const;
         scalar analysisScale() const;
         void writeParameters(const point& probe);
         void writeMesh();
+        //- A snapshot now; schedules the next
         void writeSnapshot();
         scalar pressureDrop() const;
         scalar probeVoidage() const;
