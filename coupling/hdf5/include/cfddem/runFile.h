@@ -46,8 +46,6 @@ public:
     RunFile(const RunFile&) = delete;
     RunFile& operator=(const RunFile&) = delete;
 
-    const std::string& path() const { return path_; }
-
     // Attributes of /parameters.
     void setParameter(const std::string& name, double value);
     void setParameter(const std::string& name, const std::string& value);
