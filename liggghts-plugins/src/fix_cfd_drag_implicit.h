@@ -13,7 +13,7 @@
         uf         vector  fluid velocity at the particle (m/s)
         fExplicit  vector  explicit drag (explicit momentum coupling) (N)
         fStress    vector  force of the gas stress field on the particle,
-                           -V_p grad p (+ viscous), which in model A the gas
+                           -V_p grad p, which in model A the gas
                            does not lose as interphase momentum (N)
     and applies f += Ksl (uf - v) + fExplicit + fStress each step, with v
     current. It also sums, per atom, the drag impulse it gave since the

@@ -1,10 +1,16 @@
 // Volume-averaged momentum (SPEC section 3), per unit gas density; the
 // continuity terms Sp(ddt(eps) + div(phi)) keep U bounded while continuity
 // converges within the step (as in CFDEM's cfdemSolverPiso). The gas feels
-// the whole -grad p and the reaction of every force the particles get from
-// it: the drag (-Ksl U implicit, the rest explicit) and, in model A, that of
-// -V_p grad p, (1 - eps) grad p, which turns -grad p into the paper's
-// -eps grad p with the particles' own discretisation.
+// the drag (-Ksl U implicit, the rest explicit) and, in model A, the paper's
+// -eps grad p (pressureFraction eps; 1 in model B), taken at the faces with
+// the pressure (pEqn.H), so that in a packed bed each cell's -eps grad p is
+// the drag of its particles. (Before, the gas felt -grad p plus the reaction
+// (1 - eps) grad p of the particles' force, an explicit force from the
+// cell-centred gradient: next to the distributor and the bed surface that
+// gradient averages in the free gas, and the face balance
+// eps |snGrad p| = drag + (1 - eps)(|grad p|_cell - |snGrad p|) carried the
+// error layers deep: a packed column of 1 mm beads, 6 x 6 cells, came out 6 %
+// below Ergun, its second bed layer 12 %; 0.3 % and 3 % now.)
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(voidfraction, U) - fvm::Sp(fvc::ddt(voidfraction), U)
@@ -17,13 +23,14 @@ fvVectorMatrix& UEqn = tUEqn.ref();
 
 UEqn.relax();
 
-// The explicit forces (particles' reaction, gas weight) act with the pressure
+// The explicit forces (the particles' drag, gas weight) act with the pressure
 // on the faces (pEqn.H), as buoyancy does in OpenFOAM's buoyant solvers: a
 // force that jumps between a bed and free gas is then balanced by the pressure
 // at the same faces, with the same 1/A.
 const volVectorField bodyForce("bodyForce", cloud.explicitForce() + voidfraction*g);
+const volScalarField pressureFraction(cloud.pressureFraction());
 
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == bodyForce - fvc::grad(p));
+    solve(UEqn == bodyForce - pressureFraction*fvc::grad(p));
 }

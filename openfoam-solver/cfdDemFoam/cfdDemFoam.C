@@ -12,12 +12,10 @@ Description
 
         d(eps)/dt + div(eps U) = 0
         d(eps U)/dt + div(eps U U) - div(eps nu grad U)
-            = -grad p - F_fp/rho - F_s/rho + eps g
+            = -eps_p grad p - F_fp/rho + eps g
 
-    F_s is the reaction of the gas-stress forces on the particles; in model A
-    it is -(1 - eps) grad p, so the right side is the paper's -eps grad p.
-
-    with p the kinematic pressure (p/rho) and U the interstitial gas
+    eps_p = eps in model A (the paper's -eps grad p), 1 in model B; with
+    p the kinematic pressure (p/rho) and U the interstitial gas
     velocity. The particles and their coupling live in demCoupling::demCloud
     (constant/couplingProperties); the DEM input is a LIGGGHTS script.
 

@@ -1,13 +1,15 @@
 // Pressure equation of the volume-averaged continuity, d(eps)/dt + div(eps U) = 0.
-// The momentum equation A U = H + F - grad p, written for the superficial velocity
-// eps U, (A/eps) (eps U) = H + F - grad p, is taken at the faces with A/eps, H and
-// the explicit forces F each interpolated there:
-//     phi = [H_f . S + F_f . S - snGrad(p) |S|] / (A/eps)_f.
+// The momentum equation A U = H + F - eps_p grad p (eps_p = pressureFraction: eps in
+// model A, 1 in B), written for the superficial velocity eps U,
+// (A/eps) (eps U) = H + F - eps_p grad p, is taken at the faces with A/eps, H, the
+// explicit forces F and eps_p each interpolated there:
+//     phi = [H_f . S + F_f . S - eps_p,f snGrad(p) |S|] / (A/eps)_f.
 // Interpolating A/eps (not eps/A): where the drag and the voidage jump between
 // neighbouring cells (bubble edges, the bed surface) the face resists as the mean
 // of the drag the particles of those cells get, not as the much smaller harmonic
 // mean (which let the bed's pressure drop fall about 8 % below its weight).
 const surfaceScalarField Dp("Dp", 1.0/fvc::interpolate(UEqn.A()/voidfraction));
+const surfaceScalarField DpEps("DpEps", Dp*fvc::interpolate(pressureFraction));
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
@@ -27,13 +29,13 @@ forAll(phiHbyA.boundaryField(), patchi)
 
 // fixedFluxPressure patches (the distributor) get the gradient that gives
 // their flux U_b . S; it is the volume-averaged flux where eps_b = 1 there.
-constrainPressure(p, U, phiHbyA, Dp);
+constrainPressure(p, U, phiHbyA, DpEps);
 
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(Dp, p) == fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+        fvm::laplacian(DpEps, p) == fvc::div(phiHbyA) + fvc::ddt(voidfraction)
     );
 
     pEqn.setReference(pRefCell, pRefValue);

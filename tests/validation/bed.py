@@ -5,6 +5,9 @@ inletPressure/outletPressure function objects and the coupling log):
 With --serial <case>: the same physics with mpirun -np N as in serial (the pressure drop
 step by step while the bed is packed, and V3's mean within V3's tolerance).
     bed.py <case> [--from <t>] [--serial <case>] [--tag <name>] [--no-v3]
+           [--check <name> --tolerance <rel>]
+--check/--tolerance name the pressure-drop check and set its tolerance (default V3, 5 %):
+V8 uses them for cohesive beds, which must not hang on their walls.
 """
 import argparse
 import os
@@ -45,6 +48,8 @@ def main():
     ap.add_argument("--serial", help="a serial run of the same case, for V7's parallel check")
     ap.add_argument("--tag", default="", help="suffix of the VALIDATION names")
     ap.add_argument("--no-v3", action="store_true", help="V7's checks only, not V3's")
+    ap.add_argument("--check", default="V3_pressure_drop", help="name of the pressure-drop check")
+    ap.add_argument("--tolerance", type=float, default=0.05, help="of the pressure-drop check")
     args = ap.parse_args()
 
     log = coupling_log(args.case)
@@ -53,7 +58,7 @@ def main():
     tag = args.tag
     if not args.no_v3:
         drop, reference, _ = mean_pressure_drop(args.case, t_from)
-        validation.report(f"V3_pressure_drop{tag}", drop, reference, 0.05)
+        validation.report(f"{args.check}{tag}", drop, reference, args.tolerance)
 
     # Momentum: gas taken - gas pending = particles given (N s), columns 4-6, 7-9, 10-12
     worst = max(r[13] for r in log if any(abs(x) > 0 for x in r[10:13]))

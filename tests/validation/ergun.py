@@ -2,8 +2,8 @@
 voidage, inside the bed (layers of cells two above the distributor to two below the bed
 surface, away from the interface cells, whose cell-centre gradients mix bed and free gas).
     ergun.py <case> --U <superficial m/s> --name <label> --tolerance <rel>
-             [--cells-per-layer 6] [--dz 0.0024]
-Reads p and voidfraction of the latest time of a run of cases/bubblingBed.
+             [--cells-per-layer 6] [--dz 0.0024] [--d 580e-6]
+Reads p and voidfraction of the latest time of a run, the gas of its transportProperties.
 """
 import argparse
 import os
@@ -12,12 +12,11 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation  # noqa: E402
 
-RHO, MU, D = 1.2, 1.85e-5, 580e-6  # SPEC sections 2 and 3
 
 
-def ergun(eps, U):
+def ergun(d, rho, mu, eps, U):
     """Ergun (1952) pressure gradient (Pa/m): coupling/core's ergunPressureGradient."""
-    return float(validation.reference("ergun", D, RHO, MU, eps, U)[0])
+    return float(validation.reference("ergun", d, rho, mu, eps, U)[0])
 
 
 def main():
@@ -28,25 +27,21 @@ def main():
     ap.add_argument("--tolerance", type=float, required=True)
     ap.add_argument("--cells-per-layer", type=int, default=6)
     ap.add_argument("--dz", type=float, default=0.0024)
+    ap.add_argument("--d", type=float, default=580e-6, help="bead diameter (m)")
     args = ap.parse_args()
+    rho, mu = validation.transport_properties(args.case)
 
     t = validation.latest_time(args.case)
     eps = validation.internal_field(os.path.join(args.case, t, "voidfraction"))
     p = validation.internal_field(os.path.join(args.case, t, "p"))
-    n = args.cells_per_layer
-    layers = len(eps) // n
-    E = [sum(eps[k * n:(k + 1) * n]) / n for k in range(layers)]
-    P = [RHO * sum(p[k * n:(k + 1) * n]) / n for k in range(layers)]
-    bottom = next(k for k in range(layers) if E[k] < 0.6)   # first layer of the bed
-    top = next(k for k in range(bottom, layers) if E[k] > 0.5) - 1  # last full layer
-    k1, k2 = bottom + 1, top - 1
-    if k2 - k1 < 3:
-        validation.fail(f"{args.case}: the bed has too few layers ({bottom}..{top})")
+    E = validation.layer_means(eps, args.cells_per_layer)
+    P = [rho * v for v in validation.layer_means(p, args.cells_per_layer)]
+    k1, k2 = validation.packed_layers(E)
     gradient = (P[k1] - P[k2]) / (args.dz * (k2 - k1))
     # the voidage between the two cell centres: half of each end layer
     mean_eps = (0.5 * E[k1] + sum(E[k1 + 1:k2]) + 0.5 * E[k2]) / (k2 - k1)
-    reference = ergun(mean_eps, args.U)
-    print(f"# V4 {args.name}: layers {k1}..{k2} of the bed {bottom}..{top}, voidage {mean_eps:.4f}, "
+    reference = ergun(args.d, rho, mu, mean_eps, args.U)
+    print(f"# V4 {args.name}: layers {k1}..{k2}, voidage {mean_eps:.4f}, "
           f"grad p {gradient:.1f} Pa/m, Ergun {reference:.1f} Pa/m")
     validation.report(f"V4_ergun_{args.name}", gradient, reference, args.tolerance)
     sys.exit(validation.exit_status())

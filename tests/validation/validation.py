@@ -49,20 +49,24 @@ def fail(message):
     sys.exit(1)
 
 
-def internal_field(path):
-    """Cell values of an OpenFOAM ascii volScalarField (a list of floats)."""
+def internal_field(path, kind="scalar"):
+    """Cell values of an OpenFOAM ascii volScalarField (a list of floats) or, with
+    kind="vector", of a volVectorField (a list of (x, y, z))."""
     import re
     with open(path) as f:
         text = f.read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    m = re.search(r"internalField\s+nonuniform\s+List<" + kind + r">\s*(\d+)\s*\(", text)
     if not m:
-        m = re.search(r"internalField\s+uniform\s+(\S+);", text)
-        if m:
+        if re.search(r"internalField\s+uniform\s", text):
             fail(f"{path}: uniform internalField; cannot tell the cells apart")
-        fail(f"{path}: no ascii internalField")
+        fail(f"{path}: no ascii internalField of {kind}s")
     n = int(m.group(1))
-    values = text[m.end():].split(")")[0].split()
-    return [float(v) for v in values[:n]]
+    body = text[m.end():]
+    if kind == "scalar":
+        return [float(v) for v in body.split(")")[0].split()[:n]]
+    num = r"([^\s()]+)"
+    rows = re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)[:n]
+    return [tuple(float(c) for c in r) for r in rows]
 
 
 def latest_time(case):
@@ -91,3 +95,31 @@ def reference(*args):
                                        "build", "tests", "reference"))
     out = subprocess.run([tool] + [str(a) for a in args], check=True, capture_output=True, text=True)
     return out.stdout.splitlines()
+
+
+def layer_means(values, cells_per_layer):
+    """Means over each horizontal layer of cells (blockMesh numbers x, then y, then z)."""
+    n = cells_per_layer
+    return [sum(values[k * n:(k + 1) * n]) / n for k in range(len(values) // n)]
+
+
+def packed_layers(layer_voidage):
+    """(k1, k2): the packed bed's interior layers, one above its first layer (eps < 0.6) to
+    one below its last full one (the layer under the first with eps > 0.5), away from the
+    distributor and surface cells, whose cell-centre gradients mix bed and free gas."""
+    E = layer_voidage
+    bottom = next(k for k in range(len(E)) if E[k] < 0.6)
+    top = next(k for k in range(bottom, len(E)) if E[k] > 0.5) - 1
+    if top - bottom < 5:
+        fail(f"the bed has too few layers of cells ({bottom}..{top})")
+    return bottom + 1, top - 1
+
+
+def transport_properties(case):
+    """(rho [kg/m^3], mu [Pa s]) of a case's constant/transportProperties."""
+    import re
+    with open(os.path.join(case, "constant", "transportProperties")) as f:
+        text = f.read()
+    rho = float(re.search(r"^rho\s+([^;]+);", text, re.M).group(1))
+    nu = float(re.search(r"^nu\s+([^;]+);", text, re.M).group(1))
+    return rho, rho * nu

@@ -7,7 +7,12 @@
 namespace
 {
 
-Foam::IOobject fieldIO(const Foam::fvMesh& mesh, const Foam::word& name)
+Foam::IOobject fieldIO
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& name,
+    const Foam::IOobject::writeOption write = Foam::IOobject::NO_WRITE
+)
 {
     return Foam::IOobject
     (
@@ -15,7 +20,7 @@ Foam::IOobject fieldIO(const Foam::fvMesh& mesh, const Foam::word& name)
         mesh.time().timeName(),
         mesh,
         Foam::IOobject::NO_READ,
-        Foam::IOobject::NO_WRITE
+        write
     );
 }
 
@@ -27,7 +32,8 @@ Foam::demCoupling::couplingFields::couplingFields(const fvMesh& mesh)
     Us(fieldIO(mesh, "Us"), mesh, dimensionedVector(dimVelocity, Zero)),
     explicitDrag
     (
-        fieldIO(mesh, "explicitDrag"),
+        // written: the packed-bed balance check (tests/validation/packedBalance.py)
+        fieldIO(mesh, "particleDrag", Foam::IOobject::AUTO_WRITE),
         mesh,
         dimensionedVector(dimAcceleration, Zero)
     ),
@@ -40,12 +46,6 @@ Foam::demCoupling::couplingFields::couplingFields(const fvMesh& mesh)
     pendingDrag
     (
         fieldIO(mesh, "pendingDrag"),
-        mesh,
-        dimensionedVector(dimAcceleration, Zero)
-    ),
-    stressForce
-    (
-        fieldIO(mesh, "stressForce"),
         mesh,
         dimensionedVector(dimAcceleration, Zero)
     )

@@ -10,12 +10,11 @@ Description
         Ksl            sum_i K_i / (rho V_c)                          [1/s]
         Us             sum_i K_i v_i / sum_i K_i                      [m/s]
         explicitDrag   sum_i K_i (u_c - v_i) / (rho V_c)              [m/s^2]
+                       (written at write times as particleDrag)
         deliveredDrag  sum_i J_i / (rho V_c dt), J_i the drag impulse the
                        DEM gave particle i in the interval just run   [m/s^2]
         pendingDrag    the drag the gas took in its previous step and
                        the DEM delivers in the next interval          [m/s^2]
-        stressForce    sum_i of the gas-stress forces on the particles
-                       (-V_p grad p, viscous) / (rho V_c)             [m/s^2]
 
 \*---------------------------------------------------------------------------*/
 
@@ -36,7 +35,6 @@ struct couplingFields
     volVectorField explicitDrag;
     volVectorField deliveredDrag;
     volVectorField pendingDrag;
-    volVectorField stressForce;
 
     explicit couplingFields(const fvMesh& mesh);
 };

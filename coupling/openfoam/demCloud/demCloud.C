@@ -425,7 +425,6 @@ void Foam::demCoupling::demCloud::computeForces
     const label nCells = mesh_.nCells();
     scalarField Ksum(nCells, Zero);
     vectorField KvSum(nCells, Zero), dragSum(nCells, Zero), Jsum(nCells, Zero);
-    vectorField stressSum(nCells, Zero);
     List<DynamicList<scalar>> replies(Pstream::nProcs());
     forAll(visitorCell_, k)
     {
@@ -455,7 +454,6 @@ void Foam::demCoupling::demCloud::computeForces
         KvSum[c] += K*v;
         dragSum[c] += K*(u - v);
         Jsum[c] += vec(rec + J);
-        stressSum[c] += fStress;
 
         DynamicList<scalar>& s = replies[visitorOrigin_[k]];
         s.append(rec[INDEX]);
@@ -476,12 +474,10 @@ void Foam::demCoupling::demCloud::computeForces
     }
     fields_.explicitDrag.primitiveFieldRef() = dragSum/rhoV;
     fields_.deliveredDrag.primitiveFieldRef() = Jsum/(rhoV*interval);
-    fields_.stressForce.primitiveFieldRef() = stressSum/rhoV;
     fields_.Ksl.correctBoundaryConditions();
     fields_.Us.correctBoundaryConditions();
     fields_.explicitDrag.correctBoundaryConditions();
     fields_.deliveredDrag.correctBoundaryConditions();
-    fields_.stressForce.correctBoundaryConditions();
     time_.forces += secondsSince(t0);
 
     t0 = steadyClock::now();
@@ -550,7 +546,22 @@ Foam::tmp<Foam::volScalarField> Foam::demCoupling::demCloud::implicitDrag() cons
 
 Foam::tmp<Foam::volVectorField> Foam::demCoupling::demCloud::explicitForce() const
 {
-    return coupling_->explicitForce(fields_) - fields_.stressForce;
+    return coupling_->explicitForce(fields_);
+}
+
+Foam::tmp<Foam::volScalarField> Foam::demCoupling::demCloud::pressureFraction() const
+{
+    if (modelA_)
+    {
+        return tmp<volScalarField>::New("pressureFraction", voidfraction_);
+    }
+    return tmp<volScalarField>::New
+    (
+        IOobject("pressureFraction", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar("one", dimless, 1.0),
+        voidfraction_.boundaryField().types()
+    );
 }
 
 void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)

@@ -144,9 +144,13 @@ public:
 
     //- The particles' force on the gas (per unit density) is
     //  -implicitDrag() U + explicitForce(): the drag of the momentum
-    //  coupling model and the reaction of the gas-stress forces on them
+    //  coupling model
     tmp<volScalarField> implicitDrag() const;
     tmp<volVectorField> explicitForce() const;
+
+    //- The fraction of -grad p the gas feels: eps in model A (the paper's
+    //  Eq. 4, the particles feel the rest as -V_p grad p), 1 in model B
+    tmp<volScalarField> pressureFraction() const;
 
     //- After the gas solve: account the momentum exchanged this step
     void gasSolved(const volVectorField& U);

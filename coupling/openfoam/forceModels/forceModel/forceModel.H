@@ -11,7 +11,7 @@ Description
     equation carries -eps grad p and div(eps tau).
 
     \verbatim
-        forceModels     (pressureGradient);     // and/or viscous
+        forceModels     (pressureGradient);
     \endverbatim
 
 SourceFiles
