@@ -44,6 +44,28 @@ liggghts_test(implicit_drag_relaxation implicit_drag.in)
 liggghts_test(pair_holds_below_fmax separation.in --var ratio 0.999)
 liggghts_test(pair_separates_above_fmax separation.in --var ratio 1.001)
 
+# The cases' own material files (SPEC section 2: each wall kind its own atom type and
+# Hamaker constant; restitution 0.9 for every pair; gammat = gamman). cases/bubblingBed's is
+# the reference; the other cases keep copies of it, tested the same way.
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/../cases)
+foreach(material
+    "bubblingBed|${CASES}/bubblingBed/DEM/material.in"
+    "minimumFluidization|${CASES}/validation/minimumFluidization/DEM/material.in"
+    "cohesiveColumnCollapse|${CASES}/cohesiveColumnCollapse/DEM/material.in")
+  string(REPLACE "|" ";" parts "${material}")
+  list(GET parts 0 case)
+  list(GET parts 1 file)
+  liggghts_test(restitution_every_wall_kind_${case} restitution.in --var material ${file})
+  liggghts_test(wall_kinds_own_hamaker_${case} wall_kinds.in --var material ${file})
+endforeach()
+set(BED_MATERIAL ${CASES}/bubblingBed/DEM/material.in)
+liggghts_test(oblique_impact_tangential_rebound oblique_impact.in --var material ${BED_MATERIAL})
+# the Coulomb limit uses the contact normal force, not that minus the cohesion (and the
+# control: with cohesion vdw's tangential_reduce on, the same bead slides)
+liggghts_test(coulomb_limit_holds_below_mu_contact_force coulomb_limit.in --var material ${BED_MATERIAL} --var ratio 0.99)
+liggghts_test(coulomb_limit_slides_above_mu_contact_force coulomb_limit.in --var material ${BED_MATERIAL} --var ratio 1.01)
+liggghts_test(coulomb_limit_control_tangential_reduce coulomb_limit.in --var material ${BED_MATERIAL} --var control 1)
+
 # np = 2 gives the serial forces and trajectories (to round-off)
 liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12)
 # H = 0 costs nothing and changes nothing: bit-identical to no cohesion ...
@@ -150,3 +172,12 @@ add_test(NAME case.bubblingBed_ci_end_to_end
 add_test(NAME case.study_runs_and_resumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/studyResume ${CMAKE_CURRENT_BINARY_DIR}/cases/studyResume)
 set_tests_properties(case.bubblingBed_ci_end_to_end case.study_runs_and_resumes PROPERTIES TIMEOUT 900)
+# -Hwall and -Hslot: a bad value stops Allrun (both cases) and Allstudy with exit 2 before
+# anything runs; good values resolve (J, the paper's names, multiples of H)
+add_test(NAME case.wall_hamaker_options
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/wallOptions ${CMAKE_CURRENT_BINARY_DIR}/cases/wallOptions)
+set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
+# Allrun -start fluidized: cohesion switched on during the run (couplingProperties demCommands)
+add_test(NAME case.fluidized_start_switches_cohesion_on
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart)
+set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOUT 600)

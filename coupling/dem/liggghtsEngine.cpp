@@ -15,6 +15,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace cfddem {
@@ -148,6 +149,21 @@ void DemEngine::run(long long n)
     impl_->ranOnce = true;
 }
 
+void DemEngine::command(const std::string& line)
+{
+    WorkingDirectory inDem(directoryOf(impl_->script));
+    // "include <file>" through one() would only open the file (LAMMPS reads it in its
+    // file() loop): run the file's lines here instead
+    std::istringstream words(line);
+    std::string first, file, rest;
+    words >> first >> file;
+    if (first == "include" && !file.empty() && !(words >> rest))
+        impl_->lmp->input->file(file.c_str());
+    else
+        impl_->lmp->input->one(line.c_str());
+    impl_->ranOnce = false;
+}
+
 int DemEngine::nLocal() const { return impl_->lmp->atom->nlocal; }
 
 long long DemEngine::nGlobal() const { return static_cast<long long>(impl_->lmp->atom->natoms); }
@@ -182,7 +198,10 @@ double DemEngine::pairProperty(const std::string& name, int typeI, int typeJ, do
 {
     auto* property = static_cast<LAMMPS_NS::FixPropertyGlobal*>(impl_->lmp->modify->find_fix_property(
         name.c_str(), "property/global", "peratomtypepair", 0, 0, "cfd coupling", false));
-    return property ? property->compute_array(typeI - 1, typeJ - 1) : fallback;
+    if (!property || typeI < 1 || typeJ < 1 || typeI > property->size_array_rows
+        || typeJ > property->size_array_cols)
+        return fallback;
+    return property->compute_array(typeI - 1, typeJ - 1);
 }
 
 const double* DemEngine::fluidImpulse(int i) const { return impl_->fluid->fluidImpulse()[i]; }

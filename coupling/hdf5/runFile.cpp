@@ -45,11 +45,17 @@ struct Handle
 };
 
 // One attribute of an HDF5 object: n doubles (n = 1: a scalar), or a string
+// An attribute written again (a parameter that changed during the run) replaces the old one.
+hid_t createAttribute(hid_t object, const std::string& name, hid_t type, hid_t space)
+{
+    if (H5Aexists(object, name.c_str()) > 0 && H5Adelete(object, name.c_str()) < 0) return -1;
+    return H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+}
+
 herr_t writeAttribute(hid_t object, const std::string& name, const double* values, hsize_t n)
 {
     Handle space{n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose};
-    Handle attribute{H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Aclose};
+    Handle attribute{createAttribute(object, name, H5T_NATIVE_DOUBLE, space.id), H5Aclose};
     return attribute.id < 0 ? -1 : H5Awrite(attribute.id, H5T_NATIVE_DOUBLE, values);
 }
 
@@ -58,7 +64,7 @@ herr_t writeAttribute(hid_t object, const std::string& name, const std::string& 
     Handle space{H5Screate(H5S_SCALAR), H5Sclose};
     Handle text{H5Tcopy(H5T_C_S1), H5Tclose};
     H5Tset_size(text.id, value.empty() ? 1 : value.size());
-    Handle attribute{H5Acreate2(object, name.c_str(), text.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    Handle attribute{createAttribute(object, name, text.id, space.id), H5Aclose};
     return attribute.id < 0 ? -1 : H5Awrite(attribute.id, text.id, value.c_str());
 }
 

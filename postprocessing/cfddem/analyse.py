@@ -20,6 +20,7 @@ from .voidage_pdf import analyse_voidage_pdf
 FORMAT = "cfdDem-analysis-1"
 UNITS = {
     "run.hamaker_constant": "J", "run.superficial_velocity": "m/s", "run.bond_number": "-",
+    "run.hamaker_slot": "J (beads-slot faces)", "run.hamaker_wall": "J (beads-side walls and distributor)",
     "run.particle_diameter": "m", "run.particle_density": "kg/m^3",
     "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
     "run.band_scale": "- (A3/A4 bands = the paper's x this; a reduced bed's analysisScale)",
@@ -66,6 +67,8 @@ class Analysis:
         return {"source": os.path.abspath(run.path),
                 "case_name": run.parameters.get("caseName"),
                 "hamaker_constant": run.hamaker_constant,
+                "hamaker_slot": run.hamaker_slot,
+                "hamaker_wall": run.hamaker_wall,
                 "superficial_velocity": run.superficial_velocity,
                 "bond_number": run.bond,
                 "particle_diameter": run.parameters.get("particleDiameter"),
@@ -132,6 +135,7 @@ def human_summary(summary):
         return "-" if value is None else format(value, spec)
     run, pdf, vel = summary["run"], summary["voidage_pdf"], summary["solid_velocity"]
     lines = [f"run: {run['source']}  H = {fmt(run['hamaker_constant'])} J, "
+             f"Hwall = {fmt(run.get('hamaker_wall'))} J, Hslot = {fmt(run.get('hamaker_slot'))} J, "
              f"U_g = {fmt(run['superficial_velocity'])} m/s, Bo = {fmt(run['bond_number'])}",
              f"A1 voidage PDF: emulsion peak {fmt(pdf['emulsion_peak_voidage'], '.3f')}, "
              f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",

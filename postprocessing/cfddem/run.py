@@ -162,6 +162,16 @@ class Run:
         return _float_or_none(self.parameters.get("hamakerConstant"))
 
     @property
+    def hamaker_slot(self):
+        """H of the beads against the slot faces (None in files written before it was kept)."""
+        return _float_or_none(self.parameters.get("hamakerSlot"))
+
+    @property
+    def hamaker_wall(self):
+        """H of the beads against the side walls and the distributor (None: an older file)."""
+        return _float_or_none(self.parameters.get("hamakerWall"))
+
+    @property
     def superficial_velocity(self):
         return _float_or_none(self.parameters.get("superficialVelocity"))
 

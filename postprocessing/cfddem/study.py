@@ -87,6 +87,7 @@ def study_table(runs):
         run = s["run"]
         table.append({
             "run": name, "hamaker_constant": run["hamaker_constant"],
+            "hamaker_slot": run.get("hamaker_slot"), "hamaker_wall": run.get("hamaker_wall"),
             "superficial_velocity": run["superficial_velocity"], "bond_number": run["bond_number"],
             "emulsion_voidage": s["voidage_pdf"]["emulsion_voidage"],
             "bubble_peak_voidage": s["voidage_pdf"]["bubble_peak_voidage"],
@@ -204,7 +205,9 @@ def main(argv=None):
     write_json({"format": "cfdDem-study-1",
                 "figures": {k: {"superficial_velocity": u, "file": os.path.basename(p)} for k, (u, p) in made.items()},
                 "runs": study_table(runs),
-                "units": {"hamaker_constant": "J", "superficial_velocity": "m/s", "bond_number": "-",
+                "units": {"hamaker_constant": "J", "hamaker_slot": "J (beads-slot faces; null: not recorded)",
+                          "hamaker_wall": "J (beads-side walls and distributor; null: not recorded)",
+                          "superficial_velocity": "m/s", "bond_number": "-",
                           "emulsion_voidage": "-", "mean_particle_speed": "m/s",
                           "bubble_diameter[].centre": "m", "bubble_diameter[].mean/ci95": "m",
                           "bubble_rise_velocity[].centre": "m", "bubble_rise_velocity[].mean/ci95": "m/s",

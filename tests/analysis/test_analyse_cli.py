@@ -14,7 +14,8 @@ class AnalyseCli(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.case = os.path.join(cls.tmp.name, "case")
-        synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6}).write(
+        synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6,
+                            "hamakerWall": 1.8e-19, "hamakerSlot": 2e-20}).write(
             os.path.join(cls.case, "postProcessing", "cfdDem.h5"))
         cls.result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
                                      cls.case, "--window", "0.5"],
@@ -51,6 +52,16 @@ class AnalyseCli(unittest.TestCase):
         for key in ("pressure_drop.dominant_frequency", "bubble_diameter.bands[].mean/std/ci95",
                     "solid_velocity.mean_particle_speed", "bubble_events.frequency_ratio"):
             self.assertIn(key, s["units"])
+
+    def test_walls_hamaker_constants(self):
+        # the HDF5 parameters hamakerWall and hamakerSlot reach analysis.json and the summary
+        run = self.summary()["run"]
+        self.assertEqual(run["hamaker_constant"], 3.6e-19)
+        self.assertEqual(run["hamaker_wall"], 1.8e-19)
+        self.assertEqual(run["hamaker_slot"], 2e-20)
+        for key in ("run.hamaker_wall", "run.hamaker_slot"):
+            self.assertIn(key, self.summary()["units"])
+        self.assertIn("H = 3.6e-19 J, Hwall = 1.8e-19 J, Hslot = 2e-20 J", self.result.stdout)
 
     def test_plots(self):
         for png in ("voidage_pdf.png", "solid_velocity.png", "bubble_diameter.png",

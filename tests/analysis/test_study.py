@@ -23,7 +23,10 @@ class StudyPlots(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.study = os.path.join(cls.tmp.name, "study")
         for name, (h, u, emulsion) in RUNS.items():
-            run = synthetic.full_run({"hamakerConstant": h, "superficialVelocity": u}, emulsion_peak=emulsion)
+            parameters = {"hamakerConstant": h, "superficialVelocity": u}
+            if name != "SB20_U09":  # a run file of before the walls' constants: null in the table
+                parameters.update(hamakerWall=0.5 * h, hamakerSlot=1e-20)
+            run = synthetic.full_run(parameters, emulsion_peak=emulsion)
             run.series_time = run.series_time[:5000]
             run.probe_voidage = run.probe_voidage[:5000]
             run.pressure_drop = run.pressure_drop[:5000]
@@ -45,6 +48,13 @@ class StudyPlots(unittest.TestCase):
         self.assertEqual(rows["SB20_U09"]["bond_number"], 0.0)
         for name, (h, u, emulsion) in RUNS.items():
             self.assertEqual(rows[name]["superficial_velocity"], u)
+            self.assertEqual(rows[name]["hamaker_constant"], h)
+            if name == "SB20_U09":
+                self.assertIsNone(rows[name]["hamaker_wall"])
+                self.assertIsNone(rows[name]["hamaker_slot"])
+            else:
+                self.assertEqual(rows[name]["hamaker_wall"], 0.5 * h)
+                self.assertEqual(rows[name]["hamaker_slot"], 1e-20)
             self.assertLess(abs(rows[name]["emulsion_voidage"] - emulsion), 0.011)
         self.assertTrue(os.path.isfile(os.path.join(self.study, "CSB30_U06", "postProcessing",
                                                     "analysis", "analysis.json")))

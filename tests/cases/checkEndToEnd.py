@@ -52,6 +52,9 @@ a = json.load(open(os.path.join(out, "analysis.json")))
 run = a["run"]
 check("run parameters: H 0, U_g 0.6, Bo 0", run["hamaker_constant"] == 0 and
       abs(run["superficial_velocity"] - 0.6) < 1e-12 and run["bond_number"] == 0)
+check("run parameters: the walls' H 0 (SPEC section 2, Walls: the default)",
+      run.get("hamaker_wall") == 0 and run.get("hamaker_slot") == 0,
+      f"hamaker_wall {run.get('hamaker_wall')}, hamaker_slot {run.get('hamaker_slot')}")
 check("band scale = settled height / 0.085 m", 0.1 < run["band_scale"] < 0.2, f"{run['band_scale']}")
 pdf = a["voidage_pdf"]
 # the probe sits at 0.76 of the settled height (the paper's 0.065 of 0.085 m), near the top of

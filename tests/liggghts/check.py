@@ -4,7 +4,9 @@
 The input prints its checks as lines
     CHECK <label> measured=<x> reference=<y> tolerance=<t> [absolute]
 (relative tolerance unless 'absolute'). The test fails if LIGGGHTS fails, if any check
-fails, or if the input printed no check at all, so it cannot pass vacuously.
+fails, or if the input printed no check at all, so it cannot pass vacuously. A reference may
+be an analytic result of contact_law.py (beside this script), written as a call with numeric
+keyword arguments and no spaces, e.g. reference=tangential_ratio(e=0.9,kn=1000,kt=285.7,...).
 
 With --expect-error REGEX the run must instead stop with a non-zero exit and an output
 that matches REGEX (a LIGGGHTS 'ERROR' line), before the first time step (or at any time
@@ -19,6 +21,7 @@ Usage: check.py --liggghts BIN --input FILE [--np N] [--var NAME VALUE]...
                 [--expect-error RE | --compare FILE [--np-b N] [--var-b NAME VALUE]... --tolerance T]
 """
 import argparse
+import math
 import os
 import re
 import shutil
@@ -27,6 +30,27 @@ import sys
 import tempfile
 
 CHECK = re.compile(r"^CHECK\s+(\S+)\s+measured=(\S+)\s+reference=(\S+)\s+tolerance=(\S+)(\s+absolute)?\s*$")
+CALL = re.compile(r"^(\w+)\((.*)\)$")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import contact_law  # noqa: E402  (the analytic references)
+
+
+def reference_value(text):
+    """A number, or NAME(key=number,...) evaluated by contact_law.NAME."""
+    m = CALL.match(text)
+    if not m:
+        return float(text)
+    function = getattr(contact_law, m.group(1), None)
+    if function is None or m.group(1).startswith("_"):
+        raise ValueError(f"contact_law has no function {m.group(1)}")
+    kwargs = {}
+    for item in filter(None, m.group(2).split(",")):
+        key, value = item.split("=")
+        kwargs[key] = float(value)
+    value = float(function(**kwargs))
+    if not math.isfinite(value):
+        raise ValueError(f"{text} is {value}")
+    return value
 
 
 def mpi_prefix(np):
@@ -94,7 +118,13 @@ def evaluate(output):
         if not m:
             continue
         checks += 1
-        label, measured, reference, tol = m.group(1), float(m.group(2)), float(m.group(3)), float(m.group(4))
+        label, measured, tol = m.group(1), float(m.group(2)), float(m.group(4))
+        try:
+            reference = reference_value(m.group(3))
+        except (ValueError, TypeError) as error:
+            print(f"FAIL {label}: reference {m.group(3)}: {error}")
+            failures.append(label)
+            continue
         absolute = bool(m.group(5))
         err = abs(measured - reference) if absolute else abs(measured - reference) / max(abs(reference), 1e-300)
         ok = err <= tol

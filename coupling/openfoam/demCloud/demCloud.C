@@ -158,7 +158,9 @@ Foam::demCoupling::demCloud::demCloud
     gasPending_(Zero),
     particlesGiven_(Zero),
     nParticles_(0),
-    particleMass_(0)
+    particleMass_(0),
+    demCommands_(),
+    demCommandsDone_(0)
 {
     const wordList forceNames(dict_.get<wordList>("forceModels"));
     forces_.setSize(forceNames.size());
@@ -214,6 +216,7 @@ Foam::demCoupling::demCloud::demCloud
     }
 
     checkTimeSteps();
+    readDemCommands();
 
     // Each rank's mesh bounds, slightly grown so that a sphere touching a
     // processor face reaches both sides.
@@ -297,6 +300,56 @@ void Foam::demCoupling::demCloud::checkTimeSteps()
             << input << ": timestep is " << demDt << " s; it must be at most a"
             << " fifth of the contact time pi sqrt(m_eff/k_n) = " << contactTime
             << " s, i.e. <= " << 0.2*contactTime << " s" << exit(FatalError);
+    }
+}
+
+void Foam::demCoupling::demCloud::readDemCommands()
+{
+    dict_.readIfPresent("demCommands", demCommands_);
+    for (label i = 1; i < demCommands_.size(); i++)
+    {
+        if (demCommands_[i].first() < demCommands_[i - 1].first())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "demCommands: the times must not decrease; "
+                << demCommands_[i].first() << " s follows "
+                << demCommands_[i - 1].first() << " s" << exit(FatalIOError);
+        }
+    }
+    // commands before the start time took effect in the run that wrote it
+    const scalar start = mesh_.time().value();
+    while
+    (
+        demCommandsDone_ < demCommands_.size()
+     && demCommands_[demCommandsDone_].first() < start - 0.5*mesh_.time().deltaTValue()
+    )
+    {
+        demCommandsDone_++;
+    }
+}
+
+void Foam::demCoupling::demCloud::runDemCommands()
+{
+    // evolve() runs the DEM interval that ends at the current time
+    const scalar intervalStart = mesh_.time().value() - mesh_.time().deltaTValue();
+    while
+    (
+        demCommandsDone_ < demCommands_.size()
+     && demCommands_[demCommandsDone_].first()
+      < intervalStart + 0.5*mesh_.time().deltaTValue()
+    )
+    {
+        const string& line = demCommands_[demCommandsDone_].second();
+        Info<< "DEM command at t = " << intervalStart << " s: " << line << endl;
+        try
+        {
+            dem_->command(line);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+        demCommandsDone_++;
     }
 }
 
@@ -529,6 +582,7 @@ void Foam::demCoupling::demCloud::evolve
     const volScalarField& p
 )
 {
+    runDemCommands();
     const auto t0 = steadyClock::now();
     dem_->run(demStepsPerCfdStep_);
     time_.dem += secondsSince(t0);

@@ -27,6 +27,7 @@ Description
         momentumCoupling  implicit;
         forceModels       (pressureGradient);
         minVoidage        0.2;            // optional floor of eps
+        demCommands       ((0.2 "include cohesionOn.in"));  // optional: at t = 0.2 s
         demScreen         false;          // optional: LIGGGHTS to stdout
     \endverbatim
 
@@ -44,6 +45,7 @@ SourceFiles
 #include "OFstream.H"
 #include "PtrList.H"
 #include "boundBox.H"
+#include "Tuple2.H"
 #include "meshSearch.H"
 #include "dragModel.H"
 #include "voidageModel.H"
@@ -107,12 +109,20 @@ private:
 
         label nParticles_;
         scalar particleMass_;
+
+        //- LIGGGHTS commands run once when the run reaches their time
+        //  (couplingProperties demCommands), and how many have run
+        List<Tuple2<scalar, string>> demCommands_;
+        label demCommandsDone_;
+
         timings time_;
         mutable autoPtr<OFstream> log_;
 
     // Private Member Functions
 
         void checkTimeSteps();
+        void readDemCommands();
+        void runDemCommands();
         void checkCellSize() const;
         void sendParticlesToCells();
         void locate();

@@ -81,7 +81,9 @@ Foam::demCoupling::runOutput::runOutput
     nextSnapshot_(0),
     inletPatch_(-1),
     outletPatch_(-1),
-    probeCell_(-1)
+    probeCell_(-1),
+    hamaker_(Zero),
+    hamakerFrom_(-1)
 {
     if (!enabled_)
     {
@@ -185,7 +187,7 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
 
     const dictionary& coupling = cloud_.dict();
     cfddem::RunFile& f = *file_;
-    f.setParameter("hamakerConstant", dem.pairProperty("hamakerConstant", 1, 1, 0.0));
+    writeHamakerConstants();
     f.setParameter("superficialVelocity", Ug);
     f.setParameter("particleDiameter", n > 0 ? 2*radiusSum/n : 0.0);
     f.setParameter("particleDensity", volumeSum > 0 ? massSum/volumeSum : 0.0);
@@ -206,6 +208,34 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
     f.setParameter("probeLocation", array3(probe));
     f.setParameter("caseName", std::string(mesh.time().globalCaseName()));
     f.setParameter("nProcessors", scalar(Pstream::nProcs()));
+}
+
+
+void Foam::demCoupling::runOutput::writeHamakerConstants()
+{
+    // the beads' H and the walls' (their atom types as in cases/bubblingBed/DEM/material.in:
+    // 2 the slot faces, 3 the side walls, whose H the distributor shares); 0 where the input
+    // has no such type or no cohesion. A DEM command of the run (couplingProperties
+    // demCommands, Allrun -start fluidized) may change them: the file keeps the latest and,
+    // in hamakerFrom, the time since which they act.
+    const cfddem::DemEngine& dem = cloud_.dem();
+    const FixedList<scalar, 3> hamaker
+    ({
+        dem.pairProperty("hamakerConstant", 1, 1, 0.0),
+        dem.pairProperty("hamakerConstant", 1, 2, 0.0),
+        dem.pairProperty("hamakerConstant", 1, 3, 0.0)
+    });
+    if (hamakerFrom_ >= 0 && hamaker == hamaker_)
+    {
+        return;
+    }
+    hamaker_ = hamaker;
+    hamakerFrom_ = U_.mesh().time().value();
+    cfddem::RunFile& f = *file_;
+    f.setParameter("hamakerConstant", hamaker[0]);
+    f.setParameter("hamakerSlot", hamaker[1]);
+    f.setParameter("hamakerWall", hamaker[2]);
+    f.setParameter("hamakerFrom", hamakerFrom_);
 }
 
 
@@ -241,6 +271,7 @@ void Foam::demCoupling::runOutput::writeMesh()
 
 void Foam::demCoupling::runOutput::writeSnapshot()
 {
+    writeHamakerConstants();
     const cfddem::DemEngine& dem = cloud_.dem();
     cfddem::ParticleRows particles;
     const int n = dem.nLocal();

@@ -64,6 +64,10 @@ class runOutput
         label inletPatch_;
         label outletPatch_;
         label probeCell_;
+        //- The Hamaker constants last written (beads, slot faces, side walls)
+        //  and the time since which they act (-1: none written yet)
+        FixedList<scalar, 3> hamaker_;
+        scalar hamakerFrom_;
         std::unique_ptr<cfddem::RunFile> file_;
 
     // Private Member Functions
@@ -71,6 +75,7 @@ class runOutput
         label patch(const word& key, const word& defaultName) const;
         scalar analysisScale() const;
         void writeParameters(const point& probe);
+        void writeHamakerConstants();
         void writeMesh();
         //- A snapshot now; schedules the next
         void writeSnapshot();

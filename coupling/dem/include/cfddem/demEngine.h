@@ -45,6 +45,9 @@ public:
 
     // Runs n DEM steps with the fluid forces last set.
     void run(long long n);
+    // One LIGGGHTS input line (e.g. "include cohesionOn.in"), run in the input's folder; the
+    // next run() sets up again (forces, neighbour lists), so that changed fixes take effect.
+    void command(const std::string& line);
 
     int nLocal() const;
     long long nGlobal() const;
@@ -60,7 +63,8 @@ public:
     // The fluid force (N) particle i feels now: Ksl (uf - v) + fExplicit + fStress.
     void fluidForce(int i, double f[3]) const;
     // Value of a `fix property/global <name> peratomtypepair` for atom types i, j (1-based),
-    // or fallback when the input defines no such property (e.g. hamakerConstant).
+    // or fallback when the input defines no such property (e.g. hamakerConstant) or the
+    // types lie outside its matrix (an input with fewer atom types).
     double pairProperty(const std::string& name, int typeI, int typeJ, double fallback) const;
     // Drag impulse (N s) fix cfd/drag/implicit gave particle i since the last reset.
     const double* fluidImpulse(int i) const;
