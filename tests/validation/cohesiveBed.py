@@ -1,0 +1,58 @@
+"""V8, first part (SPEC section 7): with the default (non-adhesive) walls a cohesive bed is
+not carried by its walls. Against a run of cases/bubblingBed after the start-up (t >= --from):
+  - the mean pressure drop is at most (1 + --tolerance) times (particle + gas) weight / area:
+    walls that hold the bed let the gas push it with more than its weight (with the walls at
+    the beads' H, CSB30 at 0.6 m/s: 2.4 times);
+  - the particles move: their mean speed over the snapshots is above --min-speed (a bed held
+    as a packed plug: about 1e-3 m/s and below).
+The pressure drop may fall below the weight: a shallow cohesive bed lifts as a slug and the
+distributor catches it when it falls back (printed, not checked).
+    cohesiveBed.py <case> [--from 0.1] [--tolerance 0.15] [--min-speed 0.02] [--tag _name]
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bed  # noqa: E402
+import validation  # noqa: E402
+
+
+def mean_speed(case, t_from):
+    path = os.path.join(case, "postProcessing", "cfdDem.h5")
+    if not os.path.isfile(path):
+        validation.fail(f"{case}: no {path}")
+    with h5py.File(path, "r") as f:
+        times = f["snapshots/time"][()]
+        speeds = [np.linalg.norm(f[f"snapshots/{k:06d}/particles/velocity"][()], axis=1).mean()
+                  for k in range(len(times)) if times[k] >= t_from]
+    if not speeds:
+        validation.fail(f"{case}: no particle snapshot after t = {t_from} s")
+    return float(np.mean(speeds))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--from", dest="t_from", type=float, default=0.1)
+    ap.add_argument("--tolerance", type=float, default=0.15)
+    ap.add_argument("--min-speed", type=float, default=0.02)
+    ap.add_argument("--tag", default="")
+    args = ap.parse_args()
+    drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
+    speed = mean_speed(args.case, args.t_from)
+    print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
+          f"{drop / weight:.3f} times the weight per area ({weight:.1f} Pa); mean particle speed "
+          f"{speed:.4f} m/s")
+    excess = max(0.0, drop / weight - 1.0)
+    validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
+    shortfall = max(0.0, 1.0 - speed / args.min_speed)
+    validation.report(f"V8_particles_move{args.tag}", speed, args.min_speed, 0.0, rel_error=shortfall)
+    sys.exit(validation.exit_status())
+
+
+if __name__ == "__main__":
+    main()
