@@ -6,8 +6,11 @@ Each plateau's bed pressure drop is the mean over its second half of rho (p_inle
 less the gas column's weight per area (so that a fluidized bed gives the particles' weight per
 area, W). U_mf of a branch (the usual definition): the intersection of the packed-bed branch,
 a fit dp = a U + b U^2 (Ergun's form) of its low-velocity points (below the first point at
-0.85 W), with W. The decreasing branch is the convention (the bed as it defluidizes); the
-increasing branch starts from the settled bed. On the increasing branch also the onset of
+0.85 W), with W. The decreasing branch is the usual convention (the bed as it
+defluidizes), but in the narrow column of the V5 case it depends on the sweep (the bed
+re-packs looser the longer it has bubbled: 0.194 m/s after plateaus of 0.04 s, 0.209 m/s
+after 0.06 s); the increasing branch starts from the settled bed and does not (0.1776,
+0.1777), so tests/validation/run checks it (--branch up). On the increasing branch also the onset of
 fluidization: the first plateau whose dp falls below 0.97 of the packed-bed fit (a cohesive
 bed holds on past U_mf, dp overshooting W, or over the whole sweep). Hysteresis: dp_up -
 dp_down at each velocity of both branches, over W.
