@@ -48,6 +48,8 @@ def main():
     ap.add_argument("--serial", help="a serial run of the same case, for V7's parallel check")
     ap.add_argument("--tag", default="", help="suffix of the VALIDATION names")
     ap.add_argument("--no-v3", action="store_true", help="V7's checks only, not V3's")
+    ap.add_argument("--early-until", type=float, default=0.0006,
+                    help="end (s) of the step-by-step comparison with --serial (default 12 steps)")
     ap.add_argument("--check", default="V3_pressure_drop", help="name of the pressure-drop check")
     ap.add_argument("--tolerance", type=float, default=0.05, help="of the pressure-drop check")
     args = ap.parse_args()
@@ -70,15 +72,16 @@ def main():
     validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
 
     if args.serial:
-        # the same physics: the pressure drop step by step over the first 12 steps, before
-        # granular chaos amplifies round-off (the parallel DIC preconditioner differs from
-        # the serial one at relTol 0.01: about 1e-6 seen), then V3's mean, within V3's tolerance
+        # the same physics: the pressure drop step by step over the first steps (--early-until),
+        # before granular chaos amplifies round-off (the parallel DIC preconditioner differs
+        # from the serial one at relTol 0.01: about 1e-6 seen), then V3's mean, within V3's
+        # tolerance
         t_a, p_a, _ = validation.patch_average(args.case, "inletPressure")
         t_b, p_b, _ = validation.patch_average(args.serial, "inletPressure")
         early = [abs(a - b) / abs(b) for ta, a, tb, b in zip(t_a, p_a, t_b, p_b)
-                 if abs(ta - tb) < 1e-12 and ta <= 0.0006]
+                 if abs(ta - tb) < 1e-12 and ta <= args.early_until + 1e-12]
         if not early:
-            validation.fail("no common pressure samples before t = 0.0006 s")
+            validation.fail(f"no common pressure samples before t = {args.early_until} s")
         validation.report(f"V7_parallel_early_pressure_drop{tag}", max(early), 0.0, 1e-5, rel_error=max(early))
         # the gas volume of the first step: the same particles, whichever ranks share their
         # volume (spheres across processor faces, the divided voidage's visitors)
