@@ -317,27 +317,29 @@ void Foam::demCoupling::demCloud::readDemCommands()
         }
     }
     // commands before the start time took effect in the run that wrote it
-    const scalar start = mesh_.time().value();
+    demCommandsDone_ = demCommandsUntil(mesh_.time().value() - mesh_.time().deltaTValue());
+}
+
+Foam::label Foam::demCoupling::demCloud::demCommandsUntil(const scalar t) const
+{
+    // the commands whose time lies before t + half a step (times do not decrease)
+    label n = 0;
     while
     (
-        demCommandsDone_ < demCommands_.size()
-     && demCommands_[demCommandsDone_].first() < start - 0.5*mesh_.time().deltaTValue()
+        n < demCommands_.size()
+     && demCommands_[n].first() < t + 0.5*mesh_.time().deltaTValue()
     )
     {
-        demCommandsDone_++;
+        n++;
     }
+    return n;
 }
 
 void Foam::demCoupling::demCloud::runDemCommands()
 {
     // evolve() runs the DEM interval that ends at the current time
     const scalar intervalStart = mesh_.time().value() - mesh_.time().deltaTValue();
-    while
-    (
-        demCommandsDone_ < demCommands_.size()
-     && demCommands_[demCommandsDone_].first()
-      < intervalStart + 0.5*mesh_.time().deltaTValue()
-    )
+    for (const label n = demCommandsUntil(intervalStart); demCommandsDone_ < n; demCommandsDone_++)
     {
         const string& line = demCommands_[demCommandsDone_].second();
         Info<< "DEM command at t = " << intervalStart << " s: " << line << endl;
@@ -349,7 +351,6 @@ void Foam::demCoupling::demCloud::runDemCommands()
         {
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
-        demCommandsDone_++;
     }
 }
 

@@ -122,6 +122,7 @@ private:
 
         void checkTimeSteps();
         void readDemCommands();
+        label demCommandsUntil(const scalar t) const;
         void runDemCommands();
         void checkCellSize() const;
         void sendParticlesToCells();
