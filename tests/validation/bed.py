@@ -17,7 +17,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation  # noqa: E402
 
 G = 9.81
-RHO_GAS = 1.2  # constant/transportProperties (SPEC section 3)
 
 
 def coupling_log(case):
@@ -27,16 +26,17 @@ def coupling_log(case):
 
 def mean_pressure_drop(case, t_from):
     """Mean of rho (p_inlet - p_outlet) over t >= t_from, and the V3 reference."""
+    rho_gas, _ = validation.transport_properties(case)
     t, p_in, area = validation.patch_average(case, "inletPressure")
     _, p_out, _ = validation.patch_average(case, "outletPressure")
-    drops = [RHO_GAS * (a - b) for ti, a, b in zip(t, p_in, p_out) if ti >= t_from]
+    drops = [rho_gas * (a - b) for ti, a, b in zip(t, p_in, p_out) if ti >= t_from]
     if not drops:
         validation.fail(f"{case}: no pressure samples after t = {t_from}")
     log = coupling_log(case)
     late = [r for r in log if r[0] >= t_from]
     mass = sum(r[2] for r in late) / len(late)
     gas_volume = sum(r[3] for r in late) / len(late)
-    reference = (mass * G + RHO_GAS * G * gas_volume) / area
+    reference = (mass * G + rho_gas * G * gas_volume) / area
     return sum(drops) / len(drops), reference, log
 
 
