@@ -161,6 +161,13 @@ bad_input(output_unknown_patch unknownPatch
   --expect-fatal "inletPatch is bottomm. the mesh has no such patch" --expect-fatal "file: .*couplingProperties")
 bad_input(output_probe_outside_mesh probeOutside
   --expect-fatal "probeLocation \\(0.5 0.5 9\\) is outside the mesh")
+bad_input(output_particle_interval_not_a_multiple particleInterval
+  --expect-fatal "particleSnapshotInterval is 0.015 s. it must be a whole multiple of snapshotInterval 0.01 s"
+  --expect-fatal "file: .*couplingProperties")
+bad_input(output_deflate_level_out_of_range deflateLevel
+  --expect-fatal "deflateLevel is 12. it must be 0 .no compression. to 9")
+bad_input(output_unknown_precision precision
+  --expect-fatal "snapshotPrecision is half. it must be single or double")
 bad_input(small_cells_warn smallCells
   --expect-output "21600 cells are smaller than 3 particle diameters"
   --expect-output "^End")
@@ -172,6 +179,18 @@ add_test(NAME case.bubblingBed_ci_end_to_end
 add_test(NAME case.study_runs_and_resumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/studyResume ${CMAKE_CURRENT_BINARY_DIR}/cases/studyResume)
 set_tests_properties(case.bubblingBed_ci_end_to_end case.study_runs_and_resumes PROPERTIES TIMEOUT 900)
+set_tests_properties(case.bubblingBed_ci_end_to_end PROPERTIES FIXTURES_SETUP ciRun)
+# ParaView (Debian's pvpython) reads that run's XDMF, checked against its HDF5 file, and
+# cfdDemSnapshot renders it; skipped (exit 77) where ParaView is not installed
+add_test(NAME paraview.reads_xdmf_and_renders_snapshot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
+                     FIXTURES_REQUIRED ciRun SKIP_RETURN_CODE 77 TIMEOUT 300)
+# OpenFOAM's DPMFoam on the same bed (cases/dpmFoamBed), converted and compared: 20 steps
+add_test(NAME case.dpmfoam_converts_and_compares
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoam
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+set_tests_properties(case.dpmfoam_converts_and_compares PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600)
 # -Hwall and -Hslot: a bad value stops Allrun (both cases) and Allstudy with exit 2 before
 # anything runs; good values resolve (J, the paper's names, multiples of H)
 add_test(NAME case.wall_hamaker_options

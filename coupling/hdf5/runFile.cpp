@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -70,10 +71,14 @@ herr_t writeAttribute(hid_t object, const std::string& name, const std::string& 
 
 } // namespace
 
-RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames)
-    : comm_(comm), path_(h5Path), seriesNames_(seriesNames)
+RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames,
+                 const SnapshotStorage& storage)
+    : comm_(comm), path_(h5Path), seriesNames_(seriesNames), storage_(storage)
 {
     MPI_Comm_rank(comm_, &rank_);
+    if (storage_.deflateLevel < 0 || storage_.deflateLevel > 9)
+        throw RunFileError(path_ + ": the deflate level is " + std::to_string(storage_.deflateLevel) +
+                           "; it must be 0 (no compression) to 9");
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by check()
     Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
     check(H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL), "MPI-IO file access");
@@ -88,21 +93,23 @@ RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std
     check(series.id, "group /series");
     Handle snapshots{H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
     check(snapshots.id, "group /snapshots");
+    Handle mesh{H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    check(mesh.id, "group /mesh");
 
     // extendible 1-D series, chunked by 4096 rows; /snapshots/time the same way
-    auto extendible = [&](hid_t group, const std::string& name)
+    auto extendible = [&](hid_t group, const std::string& name, hid_t type)
     {
         const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 4096;
         Handle space{H5Screate_simple(1, &zero, &unlimited), H5Sclose};
         Handle plist{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
         H5Pset_chunk(plist.id, 1, &chunk);
-        const hid_t set = H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, plist.id,
-                                     H5P_DEFAULT);
+        const hid_t set = H5Dcreate2(group, name.c_str(), type, space.id, H5P_DEFAULT, plist.id, H5P_DEFAULT);
         check(set, "dataset " + name);
         return static_cast<long long>(set);
     };
-    for (const auto& name : seriesNames_) seriesSets_.push_back(extendible(series.id, name));
-    seriesSets_.push_back(extendible(snapshots.id, "time"));
+    for (const auto& name : seriesNames_) seriesSets_.push_back(extendible(series.id, name, H5T_NATIVE_DOUBLE));
+    seriesSets_.push_back(extendible(snapshots.id, "time", H5T_NATIVE_DOUBLE));
+    particleVertices_ = extendible(mesh.id, "particleVertices", H5T_NATIVE_LLONG);
 }
 
 RunFile::~RunFile()
@@ -116,6 +123,7 @@ RunFile::~RunFile()
         std::fprintf(stderr, "RunFile: %s\n", e.what());
     }
     for (long long set : seriesSets_) H5Dclose(set);
+    if (particleVertices_ >= 0) H5Dclose(particleVertices_);
     if (parameters_ >= 0) H5Gclose(parameters_);
     if (file_ >= 0) H5Fclose(file_);
 }
@@ -143,10 +151,12 @@ void RunFile::setParameter(const std::string& name, const std::array<double, 3>&
 namespace {
 
 // A dataset of rows x cols (cols 1: one dimension) filled collectively: each rank writes its
-// rows after those of the lower ranks.
+// rows after those of the lower ranks. memType describes data, fileType the stored values;
+// storage (if given and its level > 0) chunks, shuffles and deflates. Returns the dataset's
+// bytes in the file, or -1.
 template<class T>
-herr_t writeDistributed(MPI_Comm comm, hid_t group, const std::string& name, hid_t type, const T* data,
-                        long long rows, int cols)
+long long writeDistributed(MPI_Comm comm, hid_t group, const std::string& name, hid_t memType, hid_t fileType,
+                           const T* data, long long rows, int cols, const SnapshotStorage* storage)
 {
     long long offset = 0, total = 0;
     MPI_Exscan(&rows, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
@@ -158,7 +168,17 @@ herr_t writeDistributed(MPI_Comm comm, hid_t group, const std::string& name, hid
     const int rank1 = cols > 1 ? 2 : 1;
     const hsize_t dims[2] = {static_cast<hsize_t>(total), static_cast<hsize_t>(cols)};
     Handle fileSpace{H5Screate_simple(rank1, dims, nullptr), H5Sclose};
-    Handle set{H5Dcreate2(group, name.c_str(), type, fileSpace.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+    Handle create{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+    if (storage && storage->deflateLevel > 0 && total > 0)
+    {
+        // chunks of up to 65 536 rows: a few hundred kB, and one per rank or fewer in a
+        // snapshot of the paper's bed
+        const hsize_t chunk[2] = {static_cast<hsize_t>(std::min<long long>(total, 65536)), dims[1]};
+        if (H5Pset_chunk(create.id, rank1, chunk) < 0 || H5Pset_shuffle(create.id) < 0 ||
+            H5Pset_deflate(create.id, static_cast<unsigned>(storage->deflateLevel)) < 0)
+            return -1;
+    }
+    Handle set{H5Dcreate2(group, name.c_str(), fileType, fileSpace.id, H5P_DEFAULT, create.id, H5P_DEFAULT),
                H5Dclose};
     if (set.id < 0) return -1;
 
@@ -174,13 +194,15 @@ herr_t writeDistributed(MPI_Comm comm, hid_t group, const std::string& name, hid
         H5Sselect_none(memSpace.id);
     }
     Handle transfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
-    H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);
-    static const T dummy{};
-    return H5Dwrite(set.id, type, memSpace.id, fileSpace.id, transfer.id, rows > 0 ? data : &dummy);
+    H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);  // compressed datasets need it
+    static const T dummy[3]{};
+    if (H5Dwrite(set.id, memType, memSpace.id, fileSpace.id, transfer.id, rows > 0 ? data : dummy) < 0) return -1;
+    return static_cast<long long>(H5Dget_storage_size(set.id));
 }
 
 // Appends n values (the same on every rank) to an extendible 1-D dataset; rank 0 writes.
-herr_t appendRows(hid_t set, long long oldSize, const double* values, long long n, int rank)
+template<class T>
+herr_t appendRows(hid_t set, hid_t type, long long oldSize, const T* values, long long n, int rank)
 {
     const hsize_t newSize = static_cast<hsize_t>(oldSize + n);
     if (H5Dset_extent(set, &newSize) < 0) return -1;
@@ -196,19 +218,48 @@ herr_t appendRows(hid_t set, long long oldSize, const double* values, long long 
     }
     Handle transfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
     H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);
-    return H5Dwrite(set, H5T_NATIVE_DOUBLE, memSpace.id, fileSpace.id, transfer.id, values);
+    return H5Dwrite(set, type, memSpace.id, fileSpace.id, transfer.id, values);
 }
 
 } // namespace
 
 void RunFile::writeRows(long long group, const std::string& name, const double* data, long long rows, int cols)
 {
-    check(writeDistributed(comm_, group, name, H5T_NATIVE_DOUBLE, data, rows, cols), "dataset " + name);
+    check(writeDistributed(comm_, group, name, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, data, rows, cols, nullptr),
+          "dataset " + name);
 }
 
 void RunFile::writeRows(long long group, const std::string& name, const long long* data, long long rows, int cols)
 {
-    check(writeDistributed(comm_, group, name, H5T_NATIVE_LLONG, data, rows, cols), "dataset " + name);
+    check(writeDistributed(comm_, group, name, H5T_NATIVE_LLONG, H5T_NATIVE_LLONG, data, rows, cols, nullptr),
+          "dataset " + name);
+}
+
+long long RunFile::writeSnapshotRows(long long group, const std::string& name, const double* data, long long rows,
+                                     int cols)
+{
+    long long bytes = -1;
+    if (storage_.singlePrecision)
+    {
+        // float32 keeps 7 digits: positions to 2 nm in the paper's 0.4 m bed
+        const std::vector<float> single(data, data + rows * cols);
+        bytes = writeDistributed(comm_, group, name, H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, single.data(), rows, cols,
+                                 &storage_);
+    }
+    else
+        bytes = writeDistributed(comm_, group, name, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, data, rows, cols,
+                                 &storage_);
+    check(bytes, "dataset " + name);
+    return bytes;
+}
+
+long long RunFile::writeSnapshotRows(long long group, const std::string& name, const long long* data, long long rows,
+                                     int cols)
+{
+    const long long bytes =
+        writeDistributed(comm_, group, name, H5T_NATIVE_LLONG, H5T_NATIVE_LLONG, data, rows, cols, &storage_);
+    check(bytes, "dataset " + name);
+    return bytes;
 }
 
 void RunFile::writeMesh(const std::vector<double>& cellCentres, const std::vector<double>& cellVolumes,
@@ -225,7 +276,7 @@ void RunFile::writeMesh(const std::vector<double>& cellCentres, const std::vecto
     std::vector<long long> global(hexahedra);
     for (auto& index : global) index += pointOffset;
 
-    Handle mesh{H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    Handle mesh{H5Gopen2(file_, "mesh", H5P_DEFAULT), H5Gclose};
     check(mesh.id, "group /mesh");
     writeRows(mesh.id, "cellCentres", cellCentres.data(), cells, 3);
     writeRows(mesh.id, "cellVolumes", cellVolumes.data(), cells, 1);
@@ -253,7 +304,7 @@ void RunFile::flush()
         for (size_t c = 0; c < columns; c++)
         {
             for (long long r = 0; r < n; r++) column[r] = pendingRows_[r * columns + c];
-            check(appendRows(seriesSets_[c], seriesRows_, column.data(), n, rank_), "series " + seriesNames_[c]);
+            check(appendRows(seriesSets_[c], H5T_NATIVE_DOUBLE, seriesRows_, column.data(), n, rank_), "series " + seriesNames_[c]);
         }
         seriesRows_ += n;
         pendingRows_.clear();
@@ -263,11 +314,24 @@ void RunFile::flush()
 
 void RunFile::writeSnapshot(double time, const ParticleRows& particles, const GasRows& gas)
 {
-    const long long n = static_cast<long long>(particles.id.size());
+    writeSnapshot(time, &particles, gas);
+}
+
+void RunFile::writeSnapshot(double time, const GasRows& gas)
+{
+    writeSnapshot(time, nullptr, gas);
+}
+
+void RunFile::writeSnapshot(double time, const ParticleRows* particles, const GasRows& gas)
+{
     const long long cells = static_cast<long long>(gas.voidage.size());
-    if (particles.position.size() != 3 * particles.id.size() || particles.velocity.size() != 3 * particles.id.size() ||
-        particles.force.size() != 3 * particles.id.size() || particles.radius.size() != particles.id.size())
-        throw RunFileError(path_ + ": a particle snapshot needs id, radius and 3-vectors of the same length");
+    if (particles)
+    {
+        const size_t n = particles->id.size();
+        if (particles->position.size() != 3 * n || particles->velocity.size() != 3 * n ||
+            particles->force.size() != 3 * n || particles->radius.size() != n)
+            throw RunFileError(path_ + ": a particle snapshot needs id, radius and 3-vectors of the same length");
+    }
     if (gas.U.size() != 3 * gas.voidage.size() || gas.p.size() != gas.voidage.size())
         throw RunFileError(path_ + ": a gas snapshot needs voidage, U and p for the same cells");
 
@@ -275,47 +339,76 @@ void RunFile::writeSnapshot(double time, const ParticleRows& particles, const Ga
     Handle group{H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
     check(group.id, "group /" + name);
     check(writeAttribute(group.id, "time", &time, 1), "/" + name + " time");
-    Handle p{H5Gcreate2(group.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
-    check(p.id, "/" + name + "/particles");
-    writeRows(p.id, "id", particles.id.data(), n, 1);
-    writeRows(p.id, "position", particles.position.data(), n, 3);
-    writeRows(p.id, "velocity", particles.velocity.data(), n, 3);
-    writeRows(p.id, "radius", particles.radius.data(), n, 1);
-    writeRows(p.id, "force", particles.force.data(), n, 3);
+    SnapshotSize size;
+    long long total = -1;
+    if (particles)
+    {
+        const ParticleRows& q = *particles;
+        const long long n = static_cast<long long>(q.id.size());
+        Handle p{H5Gcreate2(group.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        check(p.id, "/" + name + "/particles");
+        size.particles = writeSnapshotRows(p.id, "id", q.id.data(), n, 1) +
+                         writeSnapshotRows(p.id, "position", q.position.data(), n, 3) +
+                         writeSnapshotRows(p.id, "velocity", q.velocity.data(), n, 3) +
+                         writeSnapshotRows(p.id, "radius", q.radius.data(), n, 1) +
+                         writeSnapshotRows(p.id, "force", q.force.data(), n, 3);
+        MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+        size.particlesRaw = total * 8 * (1 + 3 + 3 + 1 + 3);
+        extendParticleVertices(total);
+    }
     Handle g{H5Gcreate2(group.id, "gas", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
     check(g.id, "/" + name + "/gas");
-    writeRows(g.id, "voidage", gas.voidage.data(), cells, 1);
-    writeRows(g.id, "U", gas.U.data(), cells, 3);
-    writeRows(g.id, "p", gas.p.data(), cells, 1);
+    size.gas = writeSnapshotRows(g.id, "voidage", gas.voidage.data(), cells, 1) +
+               writeSnapshotRows(g.id, "U", gas.U.data(), cells, 3) + writeSnapshotRows(g.id, "p", gas.p.data(), cells, 1);
+    long long allCells = 0;
+    MPI_Allreduce(&cells, &allCells, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    size.gasRaw = allCells * 8 * (1 + 3 + 1);
+    lastSize_ = size;
+    allSize_.particles += size.particles;
+    allSize_.gas += size.gas;
+    allSize_.particlesRaw += size.particlesRaw;
+    allSize_.gasRaw += size.gasRaw;
 
-    check(appendRows(seriesSets_.back(), snapshots(), &time, 1, rank_), "/snapshots/time");
-    long long total = 0;
-    MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    check(appendRows(seriesSets_.back(), H5T_NATIVE_DOUBLE, snapshots(), &time, 1, rank_), "/snapshots/time");
     snapshotTimes_.push_back(time);
     snapshotParticles_.push_back(total);
     flush();
     if (rank_ == 0) writeXdmf();
 }
 
-// XDMF 3: two temporal collections, the gas on the hexahedra and the particles as points,
-// whose data items point into the HDF5 file.
+void RunFile::extendParticleVertices(long long n)
+{
+    if (n <= nParticleVertices_) return;
+    std::vector<long long> indices;
+    for (long long i = nParticleVertices_; i < n; i++) indices.push_back(i);
+    check(appendRows(particleVertices_, H5T_NATIVE_LLONG, nParticleVertices_, indices.data(), n - nParticleVertices_,
+                     rank_),
+          "/mesh/particleVertices");
+    nParticleVertices_ = n;
+}
+
+// XDMF 3: two temporal collections, the gas on the hexahedra and the particles as vertex
+// cells (a Polyvertex topology of one node each, from /mesh/particleVertices, which ParaView
+// needs to draw them), whose data items point into the HDF5 file.
 void RunFile::writeXdmf() const
 {
     const std::string h5 = baseName(path_);
-    auto item = [&](const std::string& dataset, long long rows, int cols, bool integer)
+    const int snapshotPrecision = storage_.singlePrecision ? 4 : 8;
+    auto item = [&](const std::string& dataset, long long rows, int cols, bool integer, int precision)
     {
         std::ostringstream s;
         s << "<DataItem Dimensions=\"" << rows;
         if (cols > 1) s << ' ' << cols;
-        s << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << h5 << ":"
-          << dataset << "</DataItem>";
+        s << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 8 : precision)
+          << "\" Format=\"HDF\">" << h5 << ":" << dataset << "</DataItem>";
         return s.str();
     };
     auto attribute = [&](const std::string& name, const std::string& dataset, long long rows, int cols,
                          const char* centre)
     {
         return "      <Attribute Name=\"" + name + "\" AttributeType=\"" + (cols == 3 ? "Vector" : "Scalar") +
-               "\" Center=\"" + centre + "\">" + item(dataset, rows, cols, name == "id") + "</Attribute>\n";
+               "\" Center=\"" + centre + "\">" + item(dataset, rows, cols, name == "id", snapshotPrecision) +
+               "</Attribute>\n";
     };
 
     std::ostringstream x;
@@ -327,8 +420,8 @@ void RunFile::writeXdmf() const
         x << "   <Grid Name=\"gas\" GridType=\"Uniform\">\n"
           << "    <Time Value=\"" << std::setprecision(10) << snapshotTimes_[k] << "\"/>\n"
           << "    <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"" << nCells_ << "\">"
-          << item("/mesh/hexahedra", nCells_, 8, true) << "</Topology>\n"
-          << "    <Geometry GeometryType=\"XYZ\">" << item("/mesh/points", nPoints_, 3, false) << "</Geometry>\n"
+          << item("/mesh/hexahedra", nCells_, 8, true, 8) << "</Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item("/mesh/points", nPoints_, 3, false, 8) << "</Geometry>\n"
           << attribute("voidage", s + "voidage", nCells_, 1, "Cell") << attribute("U", s + "U", nCells_, 3, "Cell")
           << attribute("p", s + "p", nCells_, 1, "Cell") << "   </Grid>\n";
     }
@@ -336,11 +429,16 @@ void RunFile::writeXdmf() const
     for (size_t k = 0; k < snapshotTimes_.size(); k++)
     {
         const long long n = snapshotParticles_[k];
+        if (n < 0) continue;  // the gas alone
         const std::string s = "/snapshots/" + snapshotName(static_cast<long long>(k)) + "/particles/";
         x << "   <Grid Name=\"particles\" GridType=\"Uniform\">\n"
           << "    <Time Value=\"" << std::setprecision(10) << snapshotTimes_[k] << "\"/>\n"
-          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-          << "    <Geometry GeometryType=\"XYZ\">" << item(s + "position", n, 3, false) << "</Geometry>\n"
+          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">"
+          << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << "\"><DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 "
+          << n << "</DataItem>" << item("/mesh/particleVertices", nParticleVertices_, 1, true, 8)
+          << "</DataItem></Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item(s + "position", n, 3, false, snapshotPrecision)
+          << "</Geometry>\n"
           << attribute("id", s + "id", n, 1, "Node") << attribute("velocity", s + "velocity", n, 3, "Node")
           << attribute("radius", s + "radius", n, 1, "Node") << attribute("force", s + "force", n, 3, "Node")
           << "   </Grid>\n";

@@ -36,7 +36,8 @@ UNITS = {
     "bubble_rise_velocity.bands[].*.mean/ci95, difference": "m/s",
     "bubble_events.*.coalescence_frequency/breakup_frequency": "1/s",
     "bubble_events.*.tracked_time": "s",
-    "pressure_drop.*": "Hz",
+    "pressure_drop.*_dominant_frequency, difference": "Hz",
+    "pressure_drop.*_mean": "Pa (mean of the series)", "pressure_drop.mean_ratio": "- (reference / ours)",
 }
 
 
@@ -74,6 +75,7 @@ def analyse_tables(data, grid, band_scale=1.0):
     if data.has("pressure_drop"):
         p = data.tables["pressure_drop"]
         result["spectrum"] = dominant_frequency(p["time"], p["pressure_drop"])
+        result["pressure_mean"] = float(np.mean(p["pressure_drop"])) if len(p["pressure_drop"]) else None
     return result
 
 
@@ -124,8 +126,11 @@ def compare_data(ours, reference, width, band_scale=1.0):
     summary["pressure_drop"] = None
     if both("spectrum"):
         fa, fb = a["spectrum"].dominant_frequency, b["spectrum"].dominant_frequency
+        ma, mb = a["pressure_mean"], b["pressure_mean"]
         summary["pressure_drop"] = {"ours_dominant_frequency": fa, "reference_dominant_frequency": fb,
-                                    "difference": None if fa is None or fb is None else fb - fa}
+                                    "difference": None if fa is None or fb is None else fb - fa,
+                                    "ours_mean": ma, "reference_mean": mb,
+                                    "mean_ratio": None if ma is None or mb is None or ma == 0 else mb / ma}
     summary["not_compared"] = missing
     summary["units"] = UNITS
     return summary, (a, b, grid)
@@ -201,7 +206,8 @@ def human_summary(summary):
     if summary["pressure_drop"]:
         p = summary["pressure_drop"]
         lines.append(f"A6 dominant frequency: ours {p['ours_dominant_frequency']} Hz, reference "
-                     f"{p['reference_dominant_frequency']} Hz")
+                     f"{p['reference_dominant_frequency']} Hz; mean pressure drop: ours {p['ours_mean']} Pa, "
+                     f"reference {p['reference_mean']} Pa (ratio {p['mean_ratio']})")
     if summary["not_compared"]:
         lines.append("not compared (missing on one side): " + ", ".join(summary["not_compared"]))
     return "\n".join(lines)

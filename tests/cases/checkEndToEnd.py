@@ -35,11 +35,26 @@ with h5py.File(h5, "r") as f:
     lo, hi = p["domainMin"], p["domainMax"]
     weight = n * rho * math.pi / 6 * d**3 * 9.81 / ((hi[0] - lo[0]) * (hi[1] - lo[1]))
     ids = f["snapshots/%06d/particles/id" % (len(snapshots) - 1)][:]
+    with_particles = [k for k in range(len(snapshots)) if "particles" in f["snapshots/%06d" % k]]
+    velocity = f["snapshots/%06d/particles/velocity" % with_particles[-1]]
+    particle_interval = p["particleSnapshotInterval"]
+    stored = (velocity.dtype, velocity.compression, velocity.shuffle, velocity.id.get_storage_size() / (n * 3 * 8))
 check("series rows: one per CFD step of 0.3 s", steps == 6000, f"{steps}")
 check("snapshots every 0.01 s from 0 to 0.3 s", np.allclose(snapshots, np.arange(31) * 0.01), f"{len(snapshots)}")
+check("particles with every other snapshot (particleSnapshotInterval 0.02 s)",
+      with_particles == list(range(0, 31, 2)) and particle_interval == 0.02, f"{with_particles}")
 check("every particle in the last snapshot", len(np.unique(ids)) == n == 4950, f"{len(np.unique(ids))} of {n}")
+check("snapshots stored float32, shuffled and deflated, at most 0.6 of their float64 size",
+      stored[:3] == (np.dtype("float32"), "gzip", True) and stored[3] < 0.6, f"{stored}")
 xmf = open(os.path.join(case, "postProcessing", "cfdDem.xmf")).read()
-check("XDMF lists every snapshot of gas and particles", xmf.count("<Time Value=") == 2 * len(snapshots))
+check("XDMF lists every gas snapshot and every particle snapshot",
+      xmf.count("<Time Value=") == len(snapshots) + len(with_particles), f"{xmf.count('<Time Value=')}")
+check("XDMF particles as vertex cells", xmf.count('TopologyType="Polyvertex"') == len(with_particles) and
+      xmf.count('NodesPerElement="1"') == len(with_particles))
+log = open(os.path.join(case, "log.cfdDemFoam")).read()
+check("the run prints its output's size at the start and at the end",
+      "MB per simulated second" in log and "HDF5 output: 31 snapshots" in log)
+check("the ParaView snapshot of the main job", os.path.isfile(os.path.join(case, "postProcessing", "snapshot.png")))
 
 out = os.path.join(case, "postProcessing", "analysis")
 plots = ["voidage_pdf", "solid_velocity", "bubble_diameter", "bubble_rise_velocity", "bubble_events",

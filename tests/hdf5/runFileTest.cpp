@@ -139,6 +139,179 @@ TEST(RunFile, RowsOfEveryRankInRankOrder)
     EXPECT_NE(text.str().find("<Time Value=\"0.005\"/>"), std::string::npos);
 }
 
+namespace {
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// A file of one rank's share of a snapshot: mesh of `cells` cells, then the snapshots the
+// caller writes; particles have distinct, non-round values
+cfddem::ParticleRows someParticles(int n)
+{
+    cfddem::ParticleRows q;
+    for (int i = 0; i < n; i++)
+    {
+        q.id.push_back(1000 * rank() + i + 1);
+        q.position.insert(q.position.end(), {0.0123456789 + 1e-4 * i, 0.0029, 0.05 + 1e-5 * i});
+        q.velocity.insert(q.velocity.end(), {0.1 / (i + 1), 0.0, -0.3});
+        q.radius.push_back(2.9e-4);
+        q.force.insert(q.force.end(), {0.0, 0.0, 1.2345678e-6});
+    }
+    return q;
+}
+
+cfddem::GasRows someGas(int cells)
+{
+    cfddem::GasRows gas;
+    for (int c = 0; c < cells; c++)
+    {
+        gas.voidage.push_back(0.4 + 0.001 * c);
+        gas.U.insert(gas.U.end(), {0.0, 0.0, 0.6});
+        gas.p.push_back(151.2 - c);
+    }
+    return gas;
+}
+
+void writeSomeMesh(cfddem::RunFile& file, int cells)
+{
+    std::vector<double> centres(3 * cells, 0.0), volumes(cells, 1e-9), points(24, 0.0);
+    std::vector<long long> hexahedra(8 * cells, 0);
+    file.writeMesh(centres, volumes, points, hexahedra);
+}
+
+// the dataset's stored type size (bytes) and its filters (HDF5 filter ids, in order)
+std::pair<size_t, std::vector<int>> storage(hid_t file, const std::string& path)
+{
+    const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    const hid_t type = H5Dget_type(set);
+    const hid_t create = H5Dget_create_plist(set);
+    std::vector<int> filters;
+    for (int k = 0; k < H5Pget_nfilters(create); k++)
+    {
+        unsigned flags = 0;
+        size_t nValues = 0;
+        filters.push_back(H5Pget_filter2(create, k, &flags, &nValues, nullptr, 0, nullptr, nullptr));
+    }
+    const size_t bytes = H5Tget_size(type);
+    H5Pclose(create);
+    H5Tclose(type);
+    H5Dclose(set);
+    return {bytes, filters};
+}
+
+} // namespace
+
+// Snapshots are chunked, shuffled, deflated and single precision by default: they read back
+// to float32's 7 digits, take less than their float64 size, and say so
+TEST(RunFile, SnapshotsAreCompressedSinglePrecision)
+{
+    const std::string path = testFile("compressed");
+    const int n = 2000;
+    double particleRatio = 0;
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time"});
+        writeSomeMesh(file, 10);
+        file.writeSnapshot(0.0, someParticles(n), someGas(10));
+        const cfddem::SnapshotSize& stored = file.lastSnapshotSize();
+        EXPECT_EQ(stored.particlesRaw, 88LL * n * size());
+        EXPECT_EQ(stored.gasRaw, 40LL * 10 * size());
+        EXPECT_GT(stored.particles, 0);
+        particleRatio = double(stored.particles) / stored.particlesRaw;
+        EXPECT_LT(particleRatio, 0.5) << stored.particles << " of " << stored.particlesRaw << " bytes";
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank() != 0) return;
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const std::vector<int> shuffleDeflate{H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE};
+    for (const char* name : {"particles/position", "particles/velocity", "particles/force", "gas/voidage", "gas/U"})
+        EXPECT_EQ(storage(f, std::string("/snapshots/000000/") + name), std::make_pair(size_t(4), shuffleDeflate))
+            << name;
+    EXPECT_EQ(storage(f, "/snapshots/000000/particles/id"), std::make_pair(size_t(8), shuffleDeflate));
+    EXPECT_EQ(storage(f, "/mesh/cellVolumes").second, std::vector<int>{});  // the mesh stays double, plain
+    const auto x = readDoubles(f, "/snapshots/000000/particles/position");
+    ASSERT_EQ(x.size(), size_t(3 * n * size()));
+    for (int i = 0; i < n; i += 97) EXPECT_NEAR(x[3 * i], 0.0123456789 + 1e-4 * i, 1e-8) << i;
+    EXPECT_EQ(x[3 * 5], double(float(0.0123456789 + 5e-4)));
+    H5Fclose(f);
+}
+
+// SnapshotStorage{0, false}: contiguous float64, the values exactly as given
+TEST(RunFile, SnapshotsCanBeDoublePlain)
+{
+    const std::string path = testFile("double");
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time"}, cfddem::SnapshotStorage{0, false});
+        writeSomeMesh(file, 4);
+        file.writeSnapshot(0.0, someParticles(50), someGas(4));
+        EXPECT_EQ(file.lastSnapshotSize().particles, file.lastSnapshotSize().particlesRaw);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank() != 0) return;
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_EQ(storage(f, "/snapshots/000000/particles/velocity"), std::make_pair(size_t(8), std::vector<int>{}));
+    EXPECT_EQ(readDoubles(f, "/snapshots/000000/particles/velocity")[3 * 6], 0.1 / 7);
+    H5Fclose(f);
+}
+
+TEST(RunFile, ADeflateLevelOutOfRangeNamesIt)
+{
+    try
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, testFile("level"), {"time"}, cfddem::SnapshotStorage{12, true});
+        FAIL() << "no error for level 12";
+    }
+    catch (const cfddem::RunFileError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("the deflate level is 12; it must be 0 (no compression) to 9"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// A gas-only snapshot has no particles group; the XDMF's particle collection skips it, and
+// every particle grid is a vertex topology over /mesh/particleVertices (0, 1, ...), which
+// grows with the largest snapshot
+TEST(RunFile, GasOnlySnapshotsAndVertexCells)
+{
+    const std::string path = testFile("gasOnly");
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time"});
+        writeSomeMesh(file, 3);
+        file.writeSnapshot(0.0, someParticles(5), someGas(3));
+        file.writeSnapshot(0.01, someGas(3));
+        EXPECT_EQ(file.lastSnapshotSize().particles, 0);
+        file.writeSnapshot(0.02, someParticles(7), someGas(3));
+        EXPECT_EQ(file.snapshots(), 3);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank() != 0) return;
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_EQ(H5Lexists(f, "/snapshots/000001/particles", H5P_DEFAULT), 0);
+    EXPECT_GT(H5Lexists(f, "/snapshots/000001/gas", H5P_DEFAULT), 0);
+    const auto vertices = readDoubles(f, "/mesh/particleVertices");
+    ASSERT_EQ(vertices.size(), size_t(7 * size()));
+    for (size_t i = 0; i < vertices.size(); i++) EXPECT_EQ(vertices[i], double(i));
+    H5Fclose(f);
+
+    const std::string xmf = readText(path.substr(0, path.size() - 3) + ".xmf");
+    EXPECT_EQ(xmf.find("/snapshots/000001/particles"), std::string::npos);
+    EXPECT_NE(xmf.find("/snapshots/000002/particles/position"), std::string::npos);
+    const std::string n7 = std::to_string(7 * size());
+    EXPECT_NE(xmf.find("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n7 + "\" NodesPerElement=\"1\">"),
+              std::string::npos)
+        << xmf;
+    EXPECT_NE(xmf.find(">0 1 " + std::to_string(5 * size()) + "</DataItem><DataItem Dimensions=\"" + n7 + "\""),
+              std::string::npos);
+    EXPECT_NE(xmf.find("Precision=\"4\" Format=\"HDF\">" + path + ":/snapshots/000002/particles/velocity"),
+              std::string::npos);
+}
+
 TEST(RunFile, ASeriesRowOfTheWrongLengthIsRejected)
 {
     cfddem::RunFile file(MPI_COMM_WORLD, testFile("row"), {"time", "pressureDrop"});

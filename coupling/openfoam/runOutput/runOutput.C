@@ -78,12 +78,15 @@ Foam::demCoupling::runOutput::runOutput
     dict_(cloud.dict().subOrEmptyDict("output")),
     enabled_(dict_.getOrDefault<bool>("enabled", true)),
     interval_(0),
+    particleInterval_(0),
     nextSnapshot_(0),
+    nextParticleSnapshot_(0),
     inletPatch_(-1),
     outletPatch_(-1),
     probeCell_(-1),
     hamaker_(Zero),
-    hamakerFrom_(-1)
+    hamakerFrom_(-1),
+    startTime_(U.mesh().time().value())
 {
     if (!enabled_)
     {
@@ -101,6 +104,17 @@ Foam::demCoupling::runOutput::runOutput
         FatalIOErrorInFunction(dict_)
             << "snapshotInterval is " << interval_ << " s; it must be at least"
             << " the CFD time step " << runTime.deltaTValue() << " s"
+            << exit(FatalIOError);
+    }
+    particleInterval_ =
+        dict_.getOrDefault<scalar>("particleSnapshotInterval", interval_);
+    const scalar multiple = particleInterval_/interval_;
+    if (!(multiple > 0.5) || mag(multiple - std::round(multiple)) > 1e-6*multiple)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particleSnapshotInterval is " << particleInterval_ << " s; it must"
+            << " be a whole multiple of snapshotInterval " << interval_ << " s"
+            << " (the particles come with a gas snapshot)"
             << exit(FatalIOError);
     }
     inletPatch_ = patch("inletPatch", "inlet");
@@ -142,7 +156,8 @@ Foam::demCoupling::runOutput::runOutput
             (
                 MPI_COMM_WORLD,
                 path,
-                {"time", "pressureDrop", "probeVoidage"}
+                {"time", "pressureDrop", "probeVoidage"},
+                snapshotStorage()
             )
         );
         writeParameters(probe);
@@ -153,8 +168,67 @@ Foam::demCoupling::runOutput::runOutput
     {
         FatalErrorInFunction << e.what() << exit(FatalError);
     }
-    Info<< "HDF5 output: " << path << ", snapshots every " << interval_
-        << " s, probe at " << probe << nl << endl;
+    // what the output will take: the first snapshot as stored, the rest at its rate
+    const cfddem::SnapshotSize& size = file_->lastSnapshotSize();
+    const scalar MB = 1e6;
+    const scalar perSecond =
+        size.gas/interval_ + size.particles/particleInterval_;
+    Info<< "HDF5 output: " << path << ", probe at " << probe << nl
+        << "    gas snapshots every " << interval_ << " s: "
+        << size.gas/MB << " MB each (" << size.gasRaw/MB << " MB as float64)"
+        << nl
+        << "    particle snapshots every " << particleInterval_ << " s: "
+        << size.particles/MB << " MB each (" << size.particlesRaw/MB
+        << " MB as float64)" << nl
+        << "    " << perSecond/MB << " MB per simulated second, "
+        << perSecond*(runTime.endTime().value() - runTime.value())/MB
+        << " MB to endTime (from this first snapshot; a moving bed's"
+        << " compress less)" << nl << endl;
+}
+
+
+Foam::demCoupling::runOutput::~runOutput()
+{
+    if (!file_)
+    {
+        return;
+    }
+    const cfddem::SnapshotSize& all = file_->allSnapshotsSize();
+    const scalar MB = 1e6;
+    const scalar stored = all.particles + all.gas;
+    const scalar raw = all.particlesRaw + all.gasRaw;
+    const scalar span = U_.mesh().time().value() - startTime_;
+    Info<< "HDF5 output: " << label(file_->snapshots()) << " snapshots, "
+        << stored/MB << " MB (" << raw/MB << " MB as float64, ratio "
+        << (raw > 0 ? stored/raw : 0) << ")";
+    if (span > 0)
+    {
+        Info<< ", " << stored/MB/span << " MB per simulated second";
+    }
+    Info<< endl;
+}
+
+
+cfddem::SnapshotStorage Foam::demCoupling::runOutput::snapshotStorage() const
+{
+    cfddem::SnapshotStorage storage;
+    storage.deflateLevel =
+        dict_.getOrDefault<label>("deflateLevel", storage.deflateLevel);
+    const word precision(dict_.getOrDefault<word>("snapshotPrecision", "single"));
+    if (precision != "single" && precision != "double")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "snapshotPrecision is " << precision << "; it must be single or"
+            << " double" << exit(FatalIOError);
+    }
+    if (storage.deflateLevel < 0 || storage.deflateLevel > 9)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "deflateLevel is " << storage.deflateLevel << "; it must be 0"
+            << " (no compression) to 9" << exit(FatalIOError);
+    }
+    storage.singlePrecision = precision == "single";
+    return storage;
 }
 
 
@@ -201,6 +275,7 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
     f.setParameter("cfdTimeStep", mesh.time().deltaTValue());
     f.setParameter("demTimeStep", dem.timestep());
     f.setParameter("snapshotInterval", interval_);
+    f.setParameter("particleSnapshotInterval", particleInterval_);
     f.setParameter("dragModel", coupling.get<word>("dragModel"));
     f.setParameter("voidageModel", coupling.get<word>("voidageModel"));
     f.setParameter("momentumCoupling", coupling.get<word>("momentumCoupling"));
@@ -272,6 +347,39 @@ void Foam::demCoupling::runOutput::writeMesh()
 void Foam::demCoupling::runOutput::writeSnapshot()
 {
     writeHamakerConstants();
+    const scalar t = U_.mesh().time().value();
+    const scalar dt = U_.mesh().time().deltaTValue();
+    const bool withParticles =
+        t >= nextParticleSnapshot_*particleInterval_ - 0.5*dt;
+
+    cfddem::GasRows gas;
+    const scalarField& eps = cloud_.voidfraction().primitiveField();
+    gas.voidage.assign(eps.begin(), eps.end());
+    for (const vector& u : U_.primitiveField())
+    {
+        gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
+    }
+    for (const scalar pk : p_.primitiveField())
+    {
+        gas.p.push_back(pk*rho_.value());
+    }
+    if (withParticles)
+    {
+        file_->writeSnapshot(t, particleRows(), gas);
+        nextParticleSnapshot_ =
+            label(std::floor(t/particleInterval_ + 0.5)) + 1;
+    }
+    else
+    {
+        file_->writeSnapshot(t, gas);
+    }
+    // the next is due at the next multiple of the interval
+    nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
+}
+
+
+cfddem::ParticleRows Foam::demCoupling::runOutput::particleRows() const
+{
     const cfddem::DemEngine& dem = cloud_.dem();
     cfddem::ParticleRows particles;
     const int n = dem.nLocal();
@@ -288,22 +396,7 @@ void Foam::demCoupling::runOutput::writeSnapshot()
         particles.radius.push_back(dem.radius(i));
         particles.force.insert(particles.force.end(), force, force + 3);
     }
-
-    cfddem::GasRows gas;
-    const scalarField& eps = cloud_.voidfraction().primitiveField();
-    gas.voidage.assign(eps.begin(), eps.end());
-    for (const vector& u : U_.primitiveField())
-    {
-        gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
-    }
-    for (const scalar pk : p_.primitiveField())
-    {
-        gas.p.push_back(pk*rho_.value());
-    }
-    const scalar t = U_.mesh().time().value();
-    file_->writeSnapshot(t, particles, gas);
-    // the next is due at the next multiple of the interval
-    nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
+    return particles;
 }
 
 

@@ -20,6 +20,10 @@ Description
             enabled           true;
             file              "postProcessing/cfdDem.h5";   // case-relative
             snapshotInterval  0.01;   // s; default: controlDict writeInterval
+            particleSnapshotInterval 0.05; // s, a whole multiple of
+                              // snapshotInterval; default: snapshotInterval
+            deflateLevel      4;      // snapshots: shuffle + deflate, 0 off
+            snapshotPrecision single; // or double (the mesh, series: double)
             distributorHeight 0.0024; // m, z of the porous plate (default 0)
             analysisScale     1;      // a reduced bed: its settled height
                               // over the paper's 0.085 m; scales the default
@@ -60,7 +64,9 @@ class runOutput
         const dictionary dict_;
         const bool enabled_;
         scalar interval_;
+        scalar particleInterval_;
         label nextSnapshot_;
+        label nextParticleSnapshot_;
         label inletPatch_;
         label outletPatch_;
         label probeCell_;
@@ -68,17 +74,21 @@ class runOutput
         //  and the time since which they act (-1: none written yet)
         FixedList<scalar, 3> hamaker_;
         scalar hamakerFrom_;
+        const scalar startTime_;
         std::unique_ptr<cfddem::RunFile> file_;
 
     // Private Member Functions
 
         label patch(const word& key, const word& defaultName) const;
+        cfddem::SnapshotStorage snapshotStorage() const;
         scalar analysisScale() const;
         void writeParameters(const point& probe);
         void writeHamakerConstants();
         void writeMesh();
-        //- A snapshot now; schedules the next
+        //- A snapshot now, with the particles when theirs is due; schedules
+        //  the next
         void writeSnapshot();
+        cfddem::ParticleRows particleRows() const;
         scalar pressureDrop() const;
         scalar probeVoidage() const;
 
@@ -94,6 +104,9 @@ public:
         const dimensionedScalar& rho,
         const dimensionedScalar& nu
     );
+
+    //- Report what the snapshots took
+    ~runOutput();
 
     //- After each CFD step: the series, and a snapshot when one is due
     void write();

@@ -36,11 +36,27 @@ struct GasRows
     std::vector<double> voidage, U, p;
 };
 
+// How the snapshots are stored (docs/hdf5-output.md, "Storage"): chunked, byte-shuffled and
+// deflated at deflateLevel (0: neither, contiguous), their real numbers in single precision
+// unless singlePrecision is false. The mesh and the series are always double.
+struct SnapshotStorage
+{
+    int deflateLevel = 4;
+    bool singlePrecision = true;
+};
+
+// Bytes one snapshot takes in the file (as stored) and would take as float64, uncompressed.
+struct SnapshotSize
+{
+    long long particles = 0, gas = 0, particlesRaw = 0, gasRaw = 0;
+};
+
 class RunFile
 {
 public:
     // Creates (or truncates) h5Path; the series get the given column names.
-    RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames);
+    RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames,
+            const SnapshotStorage& storage = {});
     // Flushes the series and closes the file; reports (never throws) a failure.
     ~RunFile();
     RunFile(const RunFile&) = delete;
@@ -61,6 +77,12 @@ public:
 
     // /snapshots/<k>: particles and gas at time t; flushes the series, rewrites the XDMF.
     void writeSnapshot(double time, const ParticleRows& particles, const GasRows& gas);
+    // /snapshots/<k> of the gas alone (a particle snapshot interval longer than the gas one).
+    void writeSnapshot(double time, const GasRows& gas);
+
+    // What the last snapshot took, and all of them, the same on every rank.
+    const SnapshotSize& lastSnapshotSize() const { return lastSize_; }
+    const SnapshotSize& allSnapshotsSize() const { return allSize_; }
 
     // Writes the buffered series rows and flushes the file.
     void flush();
@@ -71,6 +93,14 @@ private:
     void check(long long status, const std::string& what) const;
     void writeRows(long long group, const std::string& name, const double* data, long long rows, int cols);
     void writeRows(long long group, const std::string& name, const long long* data, long long rows, int cols);
+    // A snapshot's dataset, stored as storage_ says; returns its bytes in the file.
+    long long writeSnapshotRows(long long group, const std::string& name, const double* data, long long rows,
+                                int cols);
+    long long writeSnapshotRows(long long group, const std::string& name, const long long* data, long long rows,
+                                int cols);
+    void writeSnapshot(double time, const ParticleRows* particles, const GasRows& gas);
+    // /mesh/particleVertices holds 0, 1, ... for at least n particles: the XDMF's vertex cells
+    void extendParticleVertices(long long n);
     void writeXdmf() const;
 
     MPI_Comm comm_;
@@ -83,7 +113,11 @@ private:
     std::vector<double> pendingRows_;
     long long seriesRows_ = 0;
     long long nCells_ = 0, nPoints_ = 0;
+    SnapshotStorage storage_;
+    SnapshotSize lastSize_, allSize_;
+    long long particleVertices_ = -1, nParticleVertices_ = 0;
     std::vector<double> snapshotTimes_;
+    // the particles of each snapshot; -1: a snapshot of the gas alone
     std::vector<long long> snapshotParticles_;
 };
 
