@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Progress of a long step started in the background (bash; sourced by the cases' scripts).
 #   follow_progress <pid> <log> <total> <label> [foam]
 # While <pid> runs, every ${CFDDEM_PROGRESS_SECONDS:-20} s it prints

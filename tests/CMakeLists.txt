@@ -186,6 +186,13 @@ add_test(NAME paraview.reads_xdmf_and_renders_snapshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
                      FIXTURES_REQUIRED ciRun SKIP_RETURN_CODE 77 TIMEOUT 300)
+# SPEC V9: a run in two parts (Allrun -resume) against one in one go, serial and on 2 ranks;
+# killed with SIGKILL and resumed; the restarts that must stop
+foreach(np 1 2)
+  add_test(NAME case.restart_equals_continuous_np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart ${CMAKE_CURRENT_BINARY_DIR}/cases/restart_np${np} ${np})
+  set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900)
+endforeach()
 # OpenFOAM's DPMFoam on the same bed (cases/dpmFoamBed), converted and compared: 20 steps
 add_test(NAME case.dpmfoam_converts_and_compares
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoam

@@ -71,7 +71,8 @@ std::string absolute(const std::string& path)
 
 } // namespace
 
-DemEngine::DemEngine(MPI_Comm comm, const std::string& inputScript, const std::string& logFile, bool echoScreen)
+DemEngine::DemEngine(MPI_Comm comm, const std::string& inputScript, const std::string& logFile, bool echoScreen,
+                     const std::string& restartFile)
     : impl_(new Impl)
 {
     impl_->script = inputScript;
@@ -90,6 +91,8 @@ DemEngine::DemEngine(MPI_Comm comm, const std::string& inputScript, const std::s
 
     WorkingDirectory inDem(directoryOf(inputScript));
     impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(args.size()), argv.data(), comm);
+    if (!restartFile.empty())
+        impl_->lmp->input->one(("variable restartFile index " + absolute(restartFile)).c_str());
     impl_->lmp->input->file(baseName(inputScript).c_str());
 
     if (impl_->lmp->update->dt <= 0.0)
@@ -163,6 +166,14 @@ void DemEngine::command(const std::string& line)
         impl_->lmp->input->one(line.c_str());
     impl_->ranOnce = false;
 }
+
+void DemEngine::writeRestart(const std::string& file)
+{
+    impl_->lmp->input->one(("write_restart " + absolute(file)).c_str());
+    impl_->ranOnce = false;
+}
+
+long long DemEngine::step() const { return static_cast<long long>(impl_->lmp->update->ntimestep); }
 
 int DemEngine::nLocal() const { return impl_->lmp->atom->nlocal; }
 

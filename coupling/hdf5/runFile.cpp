@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -110,6 +111,100 @@ RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std
     for (const auto& name : seriesNames_) seriesSets_.push_back(extendible(series.id, name, H5T_NATIVE_DOUBLE));
     seriesSets_.push_back(extendible(snapshots.id, "time", H5T_NATIVE_DOUBLE));
     particleVertices_ = extendible(mesh.id, "particleVertices", H5T_NATIVE_LLONG);
+}
+
+namespace {
+
+// The whole of a 1-D dataset of doubles, read by every rank
+std::vector<double> readAll(hid_t file, const std::string& name)
+{
+    Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
+    if (set.id < 0) return {};
+    Handle space{H5Dget_space(set.id), H5Sclose};
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space.id, &n, nullptr);
+    std::vector<double> values(n);
+    if (n > 0 && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) return {};
+    return values;
+}
+
+long long rowsOf(hid_t file, const std::string& name)
+{
+    Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
+    if (set.id < 0) return -1;
+    Handle space{H5Dget_space(set.id), H5Sclose};
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space.id, dims, nullptr);
+    return static_cast<long long>(dims[0]);
+}
+
+} // namespace
+
+RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames,
+                 const SnapshotStorage& storage, double resumeTime)
+    : comm_(comm), path_(h5Path), seriesNames_(seriesNames), storage_(storage)
+{
+    MPI_Comm_rank(comm_, &rank_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+    check(H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL), "MPI-IO file access");
+    file_ = H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl.id);
+    if (file_ < 0) throw RunFileError(path_ + ": cannot open the run's HDF5 file to go on with it (is it there?)");
+    parameters_ = H5Gopen2(file_, "parameters", H5P_DEFAULT);
+    check(parameters_, "group /parameters (not a cfdDem-1 file?)");
+
+    // a time belongs to the run so far if it is not after resumeTime (but for round-off:
+    // the restarted run's clock starts from the time folder's name)
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(resumeTime));
+    auto kept = [&](const std::vector<double>& times)
+    {
+        long long n = 0;
+        while (n < static_cast<long long>(times.size()) && times[n] <= resumeTime + tolerance) n++;
+        return n;
+    };
+    auto truncate = [&](hid_t set, long long n, const std::string& what)
+    {
+        const hsize_t size = static_cast<hsize_t>(n);
+        check(set >= 0 ? H5Dset_extent(set, &size) : -1, what);
+    };
+
+    seriesRows_ = kept(readAll(file_, "series/time"));
+    for (const auto& name : seriesNames_)
+    {
+        const hid_t set = H5Dopen2(file_, ("series/" + name).c_str(), H5P_DEFAULT);
+        truncate(set, seriesRows_, "series " + name);
+        seriesSets_.push_back(set);
+    }
+    const std::vector<double> times = readAll(file_, "snapshots/time");
+    const long long snapshotsKept = kept(times);
+    const hid_t timeSet = H5Dopen2(file_, "snapshots/time", H5P_DEFAULT);
+    truncate(timeSet, snapshotsKept, "/snapshots/time");
+    seriesSets_.push_back(timeSet);
+    for (long long k = snapshotsKept; k < static_cast<long long>(times.size()); k++)
+    {
+        const std::string name = "snapshots/" + snapshotName(k);
+        if (H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0)
+            check(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), "drop /" + name);
+    }
+    for (long long k = 0; k < snapshotsKept; k++)
+    {
+        snapshotTimes_.push_back(times[k]);
+        snapshotParticles_.push_back(rowsOf(file_, "snapshots/" + snapshotName(k) + "/particles/id"));
+    }
+    nCells_ = rowsOf(file_, "mesh/cellVolumes");
+    nPoints_ = rowsOf(file_, "mesh/points");
+    particleVertices_ = H5Dopen2(file_, "mesh/particleVertices", H5P_DEFAULT);
+    check(particleVertices_, "/mesh/particleVertices (written before compressed snapshots? start the run again)");
+    nParticleVertices_ = rowsOf(file_, "mesh/particleVertices");
+    flush();
+    if (rank_ == 0) writeXdmf();
+}
+
+bool RunFile::parameter(const std::string& name, double& value) const
+{
+    if (H5Aexists(parameters_, name.c_str()) <= 0) return false;
+    Handle attribute{H5Aopen(parameters_, name.c_str(), H5P_DEFAULT), H5Aclose};
+    return attribute.id >= 0 && H5Aread(attribute.id, H5T_NATIVE_DOUBLE, &value) >= 0;
 }
 
 RunFile::~RunFile()

@@ -77,6 +77,10 @@ int main(int argc, char *argv[])
 
         if (runTime.writeTime())
         {
+            // a checkpoint (SPEC V9): the gas fields just written, the run's
+            // file flushed, the DEM and the coupling's state
+            output.flush();
+            cloud.writeCheckpoint();
             progress.report(cloud.wallTimes());
         }
     }

@@ -312,6 +312,71 @@ TEST(RunFile, GasOnlySnapshotsAndVertexCells)
               std::string::npos);
 }
 
+// A run that goes on from a checkpoint (V9): rows and snapshots after it are dropped, the
+// rest kept, and what follows is appended: no missing or repeated rows
+TEST(RunFile, GoesOnFromACheckpoint)
+{
+    const std::string path = testFile("resume");
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time", "pressureDrop"});
+        writeSomeMesh(file, 3);
+        for (int step = 1; step <= 6; step++)
+        {
+            file.appendSeries({step * 1e-3, 10.0 * step});
+            if (step % 2 == 0) file.writeSnapshot(step * 1e-3, someParticles(4), someGas(3));
+        }
+    }  // as if killed after t = 6 ms, with a checkpoint at 4 ms
+    MPI_Barrier(MPI_COMM_WORLD);
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time", "pressureDrop"}, {}, 0.004 + 1e-15);
+        EXPECT_EQ(file.snapshots(), 2);
+        EXPECT_EQ(file.seriesRows(), 4);
+        EXPECT_EQ(file.cells(), 3 * size());
+        double n = 0;
+        EXPECT_FALSE(file.parameter("nParticles", n));
+        for (int step = 5; step <= 8; step++)
+        {
+            file.appendSeries({step * 1e-3, 100.0 * step});
+            if (step % 2 == 0) file.writeSnapshot(step * 1e-3, someParticles(5), someGas(3));
+        }
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank() != 0) return;
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const auto time = readDoubles(f, "/series/time");
+    const auto dp = readDoubles(f, "/series/pressureDrop");
+    ASSERT_EQ(time.size(), 8u);
+    for (int i = 0; i < 8; i++)
+    {
+        EXPECT_DOUBLE_EQ(time[i], (i + 1) * 1e-3);
+        EXPECT_DOUBLE_EQ(dp[i], (i < 4 ? 10.0 : 100.0) * (i + 1)) << i;
+    }
+    EXPECT_EQ(readDoubles(f, "/snapshots/time"), (std::vector<double>{0.002, 0.004, 0.006, 0.008}));
+    EXPECT_EQ(readDoubles(f, "/snapshots/000002/particles/id").size(), size_t(5 * size()));  // the new one
+    H5Fclose(f);
+    const std::string xmf = readText(path.substr(0, path.size() - 3) + ".xmf");
+    EXPECT_NE(xmf.find("<Time Value=\"0.002\"/>"), std::string::npos);
+    EXPECT_NE(xmf.find("/snapshots/000003/particles/position"), std::string::npos);
+    size_t count = 0;
+    for (size_t at = xmf.find("<Time Value="); at != std::string::npos; at = xmf.find("<Time Value=", at + 1)) count++;
+    EXPECT_EQ(count, 8u);  // 4 gas + 4 particle grids
+}
+
+TEST(RunFile, GoingOnWithoutTheFileNamesIt)
+{
+    try
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, "no/such/run.h5", {"time"}, {}, 0.05);
+        FAIL() << "no error";
+    }
+    catch (const cfddem::RunFileError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("no/such/run.h5: cannot open the run's HDF5 file to go on"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(RunFile, ASeriesRowOfTheWrongLengthIsRejected)
 {
     cfddem::RunFile file(MPI_COMM_WORLD, testFile("row"), {"time", "pressureDrop"});

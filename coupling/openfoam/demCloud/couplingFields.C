@@ -45,7 +45,9 @@ Foam::demCoupling::couplingFields::couplingFields(const fvMesh& mesh)
     ),
     pendingDrag
     (
-        fieldIO(mesh, "pendingDrag"),
+        // written at write times: the drag the gas took and the DEM still
+        // owes, part of a checkpoint (SPEC V9; demCloud reads it back)
+        fieldIO(mesh, "pendingDrag", Foam::IOobject::AUTO_WRITE),
         mesh,
         dimensionedVector(dimAcceleration, Zero)
     )

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "IFstream.H"
 #include "mathematicalConstants.H"
 #include "PstreamBuffers.H"
 #include "OSspecific.H"
@@ -160,8 +161,18 @@ Foam::demCoupling::demCloud::demCloud
     nParticles_(0),
     particleMass_(0),
     demCommands_(),
-    demCommandsDone_(0)
+    demCommandsDone_(0),
+    resumed_(mesh_.time().value() > 0.5*mesh_.time().deltaTValue()),
+    checkpointInterval_(dict_.getOrDefault<scalar>("checkpointInterval", 0)),
+    checkpointsKept_(dict_.getOrDefault<label>("checkpointsKept", 0))
 {
+    if (checkpointInterval_ < 0 || checkpointsKept_ < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "checkpointInterval is " << checkpointInterval_ << " s and"
+            << " checkpointsKept " << checkpointsKept_ << "; neither may be"
+            << " negative (0: every write time, all kept)" << exit(FatalIOError);
+    }
     const wordList forceNames(dict_.get<wordList>("forceModels"));
     forces_.setSize(forceNames.size());
     forAll(forceNames, i)
@@ -195,8 +206,28 @@ Foam::demCoupling::demCloud::demCloud
             << "demInput is " << demInput << "; there is no file " << demPath
             << exit(FatalIOError);
     }
+    // a run that starts later than 0 goes on from the checkpoint of its start
+    const fileName checkpoint(checkpointDir(runTime.timeName()));
+    if (resumed_ && !isFile(checkpoint/"dem.restart"))
+    {
+        const fileNameList written
+        (
+            readDir(caseDir/"checkpoints", fileName::DIRECTORY)
+        );
+        FatalErrorInFunction
+            << "the run starts at t = " << runTime.timeName() << " s and there"
+            << " is no DEM checkpoint for it (" << checkpoint/"dem.restart"
+            << "); a coupled run goes on from a write time of an earlier run"
+            << " (checkpoints written: " << written << ") or starts at 0"
+            << exit(FatalError);
+    }
     Info<< "Running the DEM input " << demPath << " (LIGGGHTS log: "
-        << caseDir/"log.liggghts" << ")" << endl;
+        << caseDir/"log.liggghts" << ")";
+    if (resumed_)
+    {
+        Info<< ", going on from " << checkpoint;
+    }
+    Info<< endl;
     try
     {
         dem_.reset
@@ -206,7 +237,8 @@ Foam::demCoupling::demCloud::demCloud
                 MPI_COMM_WORLD,
                 demPath,
                 caseDir/"log.liggghts",
-                dict_.getOrDefault<bool>("demScreen", false)
+                dict_.getOrDefault<bool>("demScreen", false),
+                resumed_ ? checkpoint/"dem.restart" : fileName()
             )
         );
     }
@@ -230,8 +262,13 @@ Foam::demCoupling::demCloud::demCloud
     locate();
     computeVoidage();
     // Forces from the initial gas field; not given to the DEM, whose first
-    // interval the gas has not yet taken part in.
+    // interval the gas has not yet taken part in (or, going on from a
+    // checkpoint, gets the forces its restart holds).
     computeForces(U, p, false);
+    if (resumed_)
+    {
+        readCheckpoint(checkpoint);
+    }
     voidfraction_.oldTime();
     checkCellSize();
 
@@ -241,6 +278,8 @@ Foam::demCoupling::demCloud::demCloud
 
     if (Pstream::master())
     {
+        // a run that goes on starts a coupling.dat of its own, in the folder
+        // of its start time
         const fileName dir(caseDir/"postProcessing"/"demCoupling"/runTime.timeName());
         mkDir(dir);
         log_.reset(new OFstream(dir/"coupling.dat"));
@@ -630,6 +669,144 @@ void Foam::demCoupling::demCloud::gasSolved(const volVectorField& U)
     fields_.pendingDrag = pending();
     writeLog();
 }
+
+Foam::fileName Foam::demCoupling::demCloud::checkpointDir
+(
+    const word& timeName
+) const
+{
+    const Time& runTime = mesh_.time();
+    return runTime.rootPath()/runTime.globalCaseName()/"checkpoints"/timeName;
+}
+
+
+void Foam::demCoupling::demCloud::writeCheckpoint()
+{
+    const Time& runTime = mesh_.time();
+    if (checkpointInterval_ > 0)
+    {
+        const scalar n = runTime.value()/checkpointInterval_;
+        if (mag(n - std::round(n))*checkpointInterval_ > 0.5*runTime.deltaTValue())
+        {
+            return;
+        }
+    }
+    const fileName dir(checkpointDir(runTime.timeName()));
+    if (Pstream::master())
+    {
+        mkDir(dir);
+    }
+    returnReduce(label(0), sumOp<label>());  // the folder before LIGGGHTS writes
+    try
+    {
+        dem_->writeRestart(dir/"dem.restart");
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    const label nCells = returnReduce(mesh_.nCells(), sumOp<label>());
+    if (Pstream::master())
+    {
+        // the coupling's state; the pending drag is the time folder's pendingDrag
+        OFstream os(dir/"coupling");
+        os.precision(17);
+        os  << "// cfdDemFoam checkpoint: the coupling's state at t = "
+            << mesh_.time().timeName() << " s (SPEC V9)" << nl;
+        dictionary state;
+        state.add("demStep", label(dem_->step()));
+        state.add("nParticles", nParticles_);
+        state.add("particleMass", particleMass_);
+        state.add("nCells", nCells);
+        state.add("nProcs", Pstream::nProcs());
+        state.add("gasTaken", gasTaken_);
+        state.add("gasPending", gasPending_);
+        state.add("particlesGiven", particlesGiven_);
+        state.write(os, false);
+
+        if (checkpointsKept_ > 0)
+        {
+            // the oldest complete ones beyond the number kept
+            fileNameList written(readDir(dir.path(), fileName::DIRECTORY));
+            scalarList times(written.size());
+            forAll(written, i)
+            {
+                times[i] = readScalar(written[i]);
+            }
+            const labelList order(sortedOrder(times));
+            for (label i = 0; i + checkpointsKept_ < order.size(); i++)
+            {
+                rmDir(dir.path()/written[order[i]]);
+            }
+        }
+    }
+}
+
+
+void Foam::demCoupling::demCloud::readCheckpoint(const fileName& dir)
+{
+    const fileName file(dir/"coupling");
+    if (!isFile(file))
+    {
+        FatalErrorInFunction
+            << "the checkpoint " << dir << " has a DEM restart but no "
+            << "coupling state (" << file << "): it was cut off while written;"
+            << " go on from an earlier one" << exit(FatalError);
+    }
+    IFstream is(file);
+    const dictionary state(is);
+    const label demStep(state.get<label>("demStep"));
+    if (dem_->step() != demStep)
+    {
+        FatalIOErrorInFunction(state)
+            << "the DEM is at step " << label(dem_->step()) << " and the"
+            << " checkpoint at step " << demStep << ": the DEM input did not read"
+            << " the checkpoint (it must read_restart ${restartFile})"
+            << exit(FatalIOError);
+    }
+    const scalar mass(state.get<scalar>("particleMass"));
+    if
+    (
+        state.get<label>("nParticles") != nParticles_
+     || mag(mass - particleMass_) > 1e-9*mass
+    )
+    {
+        FatalIOErrorInFunction(state)
+            << "the DEM has " << nParticles_ << " particles of " << particleMass_
+            << " kg, the checkpoint " << state.get<label>("nParticles") << " of "
+            << mass << " kg: other beads than the run's (the DEM input changed?)"
+            << exit(FatalIOError);
+    }
+    const label nCells(returnReduce(mesh_.nCells(), sumOp<label>()));
+    if (state.get<label>("nCells") != nCells)
+    {
+        FatalIOErrorInFunction(state)
+            << "the mesh has " << nCells << " cells, the checkpoint's run "
+            << state.get<label>("nCells") << ": not the mesh of the run"
+            << exit(FatalIOError);
+    }
+    // the drag the gas took in the step before the checkpoint, which the DEM
+    // delivers in the next interval
+    fields_.pendingDrag = volVectorField
+    (
+        IOobject
+        (
+            "pendingDrag",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh_
+    );
+    gasTaken_ = state.get<vector>("gasTaken");
+    gasPending_ = state.get<vector>("gasPending");
+    particlesGiven_ = state.get<vector>("particlesGiven");
+    // the wall times stay this invocation's, as its progress line
+    Info<< "Going on from the checkpoint of t = " << mesh_.time().timeName()
+        << " s (DEM step " << demStep << ")" << endl;
+}
+
 
 Foam::scalar Foam::demCoupling::demCloud::momentumImbalance() const
 {

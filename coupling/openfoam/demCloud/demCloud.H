@@ -29,7 +29,14 @@ Description
         minVoidage        0.2;            // optional floor of eps
         demCommands       ((0.2 "include cohesionOn.in"));  // optional: at t = 0.2 s
         demScreen         false;          // optional: LIGGGHTS to stdout
+        checkpointInterval 0.1;           // optional: default every write
+        checkpointsKept   3;              // optional: default 0, all
     \endverbatim
+
+    At every write time it writes a checkpoint (writeCheckpoint); a run that
+    starts at a time > 0 goes on from that time's checkpoint (the DEM input
+    must read_restart ${restartFile}) and stops with an error if there is
+    none.
 
 SourceFiles
     demCloud.C
@@ -116,6 +123,9 @@ private:
         label demCommandsDone_;
 
         timings time_;
+        bool resumed_;
+        scalar checkpointInterval_;
+        label checkpointsKept_;
         mutable autoPtr<OFstream> log_;
 
     // Private Member Functions
@@ -135,6 +145,10 @@ private:
             const bool giveToDem
         );
         void writeLog() const;
+        //- The checkpoint of the start time, if the run goes on from one:
+        //  the coupling's state back (writeCheckpoint), checked against the
+        //  DEM and the mesh
+        void readCheckpoint(const fileName& dir);
 
 public:
 
@@ -165,6 +179,16 @@ public:
 
     //- After the gas solve: account the momentum exchanged this step
     void gasSolved(const volVectorField& U);
+
+    //- The folder of the checkpoint of a time (SPEC V9): <case>/checkpoints/<time>
+    fileName checkpointDir(const word& timeName) const;
+    //- At a write time, after the gas fields (which hold pendingDrag), if
+    //  one is due (checkpointInterval): the DEM restart (particles, contact
+    //  history, the fluid forces of the next interval) and the coupling's
+    //  momentum counters; the oldest beyond checkpointsKept are removed
+    void writeCheckpoint();
+    //- Whether this run went on from a checkpoint
+    bool resumed() const { return resumed_; }
 
     const volScalarField& voidfraction() const { return voidfraction_; }
 

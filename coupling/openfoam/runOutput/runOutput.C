@@ -148,18 +148,39 @@ Foam::demCoupling::runOutput::runOutput
     }
     // every rank waits for the folder before the collective create
     returnReduce(label(0), sumOp<label>());
+    const std::vector<std::string> series{"time", "pressureDrop", "probeVoidage"};
     try
     {
-        file_.reset
-        (
-            new cfddem::RunFile
+        if (cloud.resumed())
+        {
+            // going on from a checkpoint: the file so far, up to its time
+            file_.reset
             (
-                MPI_COMM_WORLD,
-                path,
-                {"time", "pressureDrop", "probeVoidage"},
-                snapshotStorage()
-            )
-        );
+                new cfddem::RunFile
+                (
+                    MPI_COMM_WORLD, path, series, snapshotStorage(), runTime.value()
+                )
+            );
+            checkResumedFile();
+            // the Hamaker constants as the file has them, and since when
+            double h[4] = {0, 0, 0, -1};
+            const char* names[4] = {"hamakerConstant", "hamakerSlot", "hamakerWall", "hamakerFrom"};
+            for (int k = 0; k < 4; k++)
+            {
+                file_->parameter(names[k], h[k]);
+            }
+            hamaker_ = FixedList<scalar, 3>({h[0], h[1], h[2]});
+            hamakerFrom_ = h[3];
+            writeParameters(probe);
+            const scalar t = runTime.value();
+            nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
+            nextParticleSnapshot_ = label(std::floor(t/particleInterval_ + 0.5)) + 1;
+            Info<< "HDF5 output: " << path << " goes on from t = " << t << " s ("
+                << label(file_->snapshots()) << " snapshots and "
+                << label(file_->seriesRows()) << " series rows kept)" << nl << endl;
+            return;
+        }
+        file_.reset(new cfddem::RunFile(MPI_COMM_WORLD, path, series, snapshotStorage()));
         writeParameters(probe);
         writeMesh();
         writeSnapshot();
@@ -206,6 +227,29 @@ Foam::demCoupling::runOutput::~runOutput()
         Info<< ", " << stored/MB/span << " MB per simulated second";
     }
     Info<< endl;
+}
+
+
+void Foam::demCoupling::runOutput::checkResumedFile() const
+{
+    const cfddem::RunFile& f = *file_;
+    const label nCells = returnReduce(U_.mesh().nCells(), sumOp<label>());
+    if (f.cells() != nCells)
+    {
+        FatalErrorInFunction
+            << "the run's HDF5 file holds a mesh of " << label(f.cells())
+            << " cells, this mesh has " << nCells << ": not the run it goes on"
+            << " with" << exit(FatalError);
+    }
+    double nParticles = -1;
+    f.parameter("nParticles", nParticles);
+    if (nParticles != double(cloud_.dem().nGlobal()))
+    {
+        FatalErrorInFunction
+            << "the run's HDF5 file has " << nParticles << " particles, the DEM "
+            << label(cloud_.dem().nGlobal()) << ": not the run it goes on with"
+            << exit(FatalError);
+    }
 }
 
 
@@ -428,6 +472,23 @@ void Foam::demCoupling::runOutput::write()
         {
             writeSnapshot();
         }
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+}
+
+
+void Foam::demCoupling::runOutput::flush()
+{
+    if (!enabled_)
+    {
+        return;
+    }
+    try
+    {
+        file_->flush();
     }
     catch (const std::exception& e)
     {

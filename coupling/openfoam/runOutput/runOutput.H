@@ -81,6 +81,8 @@ class runOutput
 
         label patch(const word& key, const word& defaultName) const;
         cfddem::SnapshotStorage snapshotStorage() const;
+        //- Going on from a checkpoint: the file is of this mesh and these beads
+        void checkResumedFile() const;
         scalar analysisScale() const;
         void writeParameters(const point& probe);
         void writeHamakerConstants();
@@ -95,7 +97,9 @@ class runOutput
 public:
 
     //- Open the file and write the parameters, the mesh and the first
-    //  snapshot; U, p (kinematic), rho and nu (kinematic) are the solver's
+    //  snapshot (or, a run going on from a checkpoint, open the run's file
+    //  and drop what came after it); U, p (kinematic), rho and nu
+    //  (kinematic) are the solver's
     runOutput
     (
         const demCloud& cloud,
@@ -110,6 +114,10 @@ public:
 
     //- After each CFD step: the series, and a snapshot when one is due
     void write();
+
+    //- Write the buffered series (at a checkpoint: a run killed later loses
+    //  none of the rows up to it)
+    void flush();
 };
 
 } // End namespace demCoupling

@@ -29,8 +29,11 @@ class DemEngine
 public:
     // Runs the LIGGGHTS input script (its directory becomes LIGGGHTS' working directory
     // for the script's relative paths); LIGGGHTS' log goes to logFile, its screen output
-    // is suppressed unless echoScreen.
-    DemEngine(MPI_Comm comm, const std::string& inputScript, const std::string& logFile, bool echoScreen);
+    // is suppressed unless echoScreen. A restartFile (a checkpoint of writeRestart) is
+    // given to the input as the index variable restartFile, which wins over the input's
+    // own definition: the input must read_restart ${restartFile}.
+    DemEngine(MPI_Comm comm, const std::string& inputScript, const std::string& logFile, bool echoScreen,
+              const std::string& restartFile = "");
     ~DemEngine();
     DemEngine(const DemEngine&) = delete;
     DemEngine& operator=(const DemEngine&) = delete;
@@ -48,6 +51,13 @@ public:
     // One LIGGGHTS input line (e.g. "include cohesionOn.in"), run in the input's folder; the
     // next run() sets up again (forces, neighbour lists), so that changed fixes take effect.
     void command(const std::string& line);
+
+    // A LIGGGHTS restart of the particles, their contact history and the fluid forces of
+    // the next interval; the next run() sets up again, as a run from this file does first,
+    // so that the two go on alike.
+    void writeRestart(const std::string& file);
+    // The DEM's time step count (a restart keeps it).
+    long long step() const;
 
     int nLocal() const;
     long long nGlobal() const;

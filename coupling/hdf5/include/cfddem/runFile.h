@@ -10,6 +10,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,11 @@ public:
     // Creates (or truncates) h5Path; the series get the given column names.
     RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames,
             const SnapshotStorage& storage = {});
+    // Opens the file of a run that goes on from a checkpoint at resumeTime (V9): series rows
+    // and snapshots after it are dropped, the rest kept; the mesh stays, writeMesh is not
+    // called again. Throws RunFileError when the file is missing or not one of ours.
+    RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std::string>& seriesNames,
+            const SnapshotStorage& storage, double resumeTime);
     // Flushes the series and closes the file; reports (never throws) a failure.
     ~RunFile();
     RunFile(const RunFile&) = delete;
@@ -88,6 +94,11 @@ public:
     void flush();
 
     long long snapshots() const { return static_cast<long long>(snapshotTimes_.size()); }
+    long long seriesRows() const { return seriesRows_ + static_cast<long long>(pendingRows_.size() / std::max<size_t>(seriesNames_.size(), 1)); }
+    // The mesh as written: cells over all ranks
+    long long cells() const { return nCells_; }
+    // A scalar of /parameters; false where the file has none
+    bool parameter(const std::string& name, double& value) const;
 
 private:
     void check(long long status, const std::string& what) const;
