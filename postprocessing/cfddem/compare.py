@@ -76,6 +76,7 @@ def analyse_tables(data, grid, band_scale=1.0):
         p = data.tables["pressure_drop"]
         result["spectrum"] = dominant_frequency(p["time"], p["pressure_drop"])
         result["pressure_mean"] = float(np.mean(p["pressure_drop"])) if len(p["pressure_drop"]) else None
+        result["pressure_series"] = (np.asarray(p["time"]), np.asarray(p["pressure_drop"]))
     return result
 
 
@@ -167,6 +168,17 @@ def comparison_plots(sides, out_dir):
         axes[0].set_ylabel("height above distributor [cm]")
         fig.tight_layout()
         paths.append(os.path.join(out_dir, "compare_solid_velocity.png"))
+        fig.savefig(paths[-1], dpi=110)
+        plt.close(fig)
+    if "pressure_series" in a and "pressure_series" in b:
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        for side, label in ((a, "ours"), (b, "reference")):
+            ax.plot(*side["pressure_series"], label=label, lw=0.8)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("pressure drop [Pa]")
+        ax.legend()
+        fig.tight_layout()
+        paths.append(os.path.join(out_dir, "compare_pressure_drop.png"))
         fig.savefig(paths[-1], dpi=110)
         plt.close(fig)
     for key, ylabel, scale, name in (("diameter", "bubble diameter [cm]", 100.0, "compare_bubble_diameter.png"),

@@ -86,6 +86,7 @@ class Comparison(unittest.TestCase):
                 self.assertAlmostEqual(band["difference"], 0.0, places=8)
         self.assertEqual(summary["bubble_events"]["ours"], summary["bubble_events"]["reference"])
         self.assertAlmostEqual(summary["pressure_drop"]["difference"], 0.0, places=6)
+        self.assertAlmostEqual(summary["pressure_drop"]["mean_ratio"], 1.0, places=9)
         self.assertLess(abs(summary["pressure_drop"]["ours_dominant_frequency"] - 7.6), 0.1)
         self.assertEqual(summary["not_compared"], [])
 
@@ -93,7 +94,7 @@ class Comparison(unittest.TestCase):
         summary, out = self.compare(self.exported)
         self.check_identical(summary)
         for png in ("compare_voidage_pdf.png", "compare_solid_velocity.png",
-                    "compare_bubble_diameter.png", "compare_bubble_rise_velocity.png"):
+                    "compare_bubble_diameter.png", "compare_bubble_rise_velocity.png", "compare_pressure_drop.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, png)) > 1000, png)
 
     def test_round_trip_hdf5_is_identical(self):
