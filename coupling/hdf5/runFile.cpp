@@ -435,6 +435,7 @@ void RunFile::writeSnapshot(double time, const ParticleRows* particles, const Ga
     check(group.id, "group /" + name);
     check(writeAttribute(group.id, "time", &time, 1), "/" + name + " time");
     SnapshotSize size;
+    size.count = 1;
     long long total = -1;
     if (particles)
     {
@@ -463,6 +464,7 @@ void RunFile::writeSnapshot(double time, const ParticleRows* particles, const Ga
     allSize_.gas += size.gas;
     allSize_.particlesRaw += size.particlesRaw;
     allSize_.gasRaw += size.gasRaw;
+    allSize_.count += 1;
 
     check(appendRows(seriesSets_.back(), H5T_NATIVE_DOUBLE, snapshots(), &time, 1, rank_), "/snapshots/time");
     snapshotTimes_.push_back(time);

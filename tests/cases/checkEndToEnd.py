@@ -53,7 +53,7 @@ check("XDMF particles as vertex cells", xmf.count('TopologyType="Polyvertex"') =
       xmf.count('NodesPerElement="1"') == len(with_particles))
 log = open(os.path.join(case, "log.cfdDemFoam")).read()
 check("the run prints its output's size at the start and at the end",
-      "MB per simulated second" in log and "HDF5 output: 31 snapshots" in log)
+      "MB per simulated second" in log and "HDF5 output: 31 snapshots written (31 in the file)" in log)
 check("the ParaView snapshot of the main job", os.path.isfile(os.path.join(case, "postProcessing", "snapshot.png")))
 
 out = os.path.join(case, "postProcessing", "analysis")

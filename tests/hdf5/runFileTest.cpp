@@ -330,6 +330,7 @@ TEST(RunFile, GoesOnFromACheckpoint)
     {
         cfddem::RunFile file(MPI_COMM_WORLD, path, {"time", "pressureDrop"}, {}, 0.004 + 1e-15);
         EXPECT_EQ(file.snapshots(), 2);
+        EXPECT_EQ(file.allSnapshotsSize().count, 0);
         EXPECT_EQ(file.seriesRows(), 4);
         EXPECT_EQ(file.cells(), 3 * size());
         double n = 0;
@@ -339,6 +340,8 @@ TEST(RunFile, GoesOnFromACheckpoint)
             file.appendSeries({step * 1e-3, 100.0 * step});
             if (step % 2 == 0) file.writeSnapshot(step * 1e-3, someParticles(5), someGas(3));
         }
+        EXPECT_EQ(file.allSnapshotsSize().count, 2);
+        EXPECT_EQ(file.snapshots(), 4);
     }
     MPI_Barrier(MPI_COMM_WORLD);
     if (rank() != 0) return;

@@ -219,7 +219,8 @@ Foam::demCoupling::runOutput::~runOutput()
     const scalar stored = all.particles + all.gas;
     const scalar raw = all.particlesRaw + all.gasRaw;
     const scalar span = U_.mesh().time().value() - startTime_;
-    Info<< "HDF5 output: " << label(file_->snapshots()) << " snapshots, "
+    Info<< "HDF5 output: " << label(all.count) << " snapshots written ("
+        << label(file_->snapshots()) << " in the file), "
         << stored/MB << " MB (" << raw/MB << " MB as float64, ratio "
         << (raw > 0 ? stored/raw : 0) << ")";
     if (span > 0)

@@ -46,10 +46,11 @@ struct SnapshotStorage
     bool singlePrecision = true;
 };
 
-// Bytes one snapshot takes in the file (as stored) and would take as float64, uncompressed.
+// Bytes snapshots take in the file (as stored) and would take as float64, uncompressed,
+// and how many they are.
 struct SnapshotSize
 {
-    long long particles = 0, gas = 0, particlesRaw = 0, gasRaw = 0;
+    long long particles = 0, gas = 0, particlesRaw = 0, gasRaw = 0, count = 0;
 };
 
 class RunFile
@@ -86,7 +87,7 @@ public:
     // /snapshots/<k> of the gas alone (a particle snapshot interval longer than the gas one).
     void writeSnapshot(double time, const GasRows& gas);
 
-    // What the last snapshot took, and all of them, the same on every rank.
+    // What the last snapshot took, and all this object wrote, the same on every rank.
     const SnapshotSize& lastSnapshotSize() const { return lastSize_; }
     const SnapshotSize& allSnapshotsSize() const { return allSize_; }
 
