@@ -144,17 +144,26 @@ def comparison_plots(sides, out_dir):
     from .plots import plot_bands
     a, b, grid = sides
     paths = []
-    if "pdf" in a and "pdf" in b:
-        fig, ax = plt.subplots(figsize=(5, 3.5))
-        for side, label in ((a, "ours"), (b, "reference")):
-            ax.plot(side["pdf"].bin_centres, side["pdf"].density, label=label)
-        ax.set_xlabel("voidage [-]")
-        ax.set_ylabel("probability density [-]")
-        ax.legend()
+
+    def save(fig, name):
         fig.tight_layout()
-        paths.append(os.path.join(out_dir, "compare_voidage_pdf.png"))
+        paths.append(os.path.join(out_dir, name))
         fig.savefig(paths[-1], dpi=110)
         plt.close(fig)
+
+    def both_lines(curve, xlabel, ylabel, name, width=5, **style):
+        """Ours and the reference's curve(side) = (x, y) in one figure."""
+        fig, ax = plt.subplots(figsize=(width, 3.5))
+        for side, label in ((a, "ours"), (b, "reference")):
+            ax.plot(*curve(side), label=label, **style)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.legend()
+        save(fig, name)
+
+    if "pdf" in a and "pdf" in b:
+        both_lines(lambda side: (side["pdf"].bin_centres, side["pdf"].density), "voidage [-]",
+                   "probability density [-]", "compare_voidage_pdf.png")
     if "velocity" in a and "velocity" in b:
         fig, axes = plt.subplots(1, 2, figsize=(7, 7), sharey=True)
         xx, zz = np.meshgrid(grid.x, grid.z)
@@ -166,21 +175,10 @@ def comparison_plots(sides, out_dir):
             ax.set_xlabel("x [cm]")
             ax.set_aspect("equal")
         axes[0].set_ylabel("height above distributor [cm]")
-        fig.tight_layout()
-        paths.append(os.path.join(out_dir, "compare_solid_velocity.png"))
-        fig.savefig(paths[-1], dpi=110)
-        plt.close(fig)
+        save(fig, "compare_solid_velocity.png")
     if "pressure_series" in a and "pressure_series" in b:
-        fig, ax = plt.subplots(figsize=(6, 3.5))
-        for side, label in ((a, "ours"), (b, "reference")):
-            ax.plot(*side["pressure_series"], label=label, lw=0.8)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("pressure drop [Pa]")
-        ax.legend()
-        fig.tight_layout()
-        paths.append(os.path.join(out_dir, "compare_pressure_drop.png"))
-        fig.savefig(paths[-1], dpi=110)
-        plt.close(fig)
+        both_lines(lambda side: side["pressure_series"], "time [s]", "pressure drop [Pa]",
+                   "compare_pressure_drop.png", width=6, lw=0.8)
     for key, ylabel, scale, name in (("diameter", "bubble diameter [cm]", 100.0, "compare_bubble_diameter.png"),
                                      ("rise", "bubble rise velocity [m/s]", 1.0, "compare_bubble_rise_velocity.png")):
         if key in a and key in b:
@@ -189,10 +187,7 @@ def comparison_plots(sides, out_dir):
             plot_bands(ax, b[key], scale, label="reference", offset=0.2)
             ax.set_ylabel(ylabel)
             ax.legend()
-            fig.tight_layout()
-            paths.append(os.path.join(out_dir, name))
-            fig.savefig(paths[-1], dpi=110)
-            plt.close(fig)
+            save(fig, name)
     return paths
 
 
