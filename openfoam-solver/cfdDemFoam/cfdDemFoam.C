@@ -41,6 +41,13 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    // The log keeps 10 digits whatever writePrecision the fields are written
+    // with (Time sets both; our cases write 17, so that a run going on from
+    // a checkpoint reads them back to the bit)
+    Sout.precision(10);
+    Serr.precision(10);
+    Pout.precision(10);
+    Perr.precision(10);
     #include "createMesh.H"
 
     pimpleControl pimple(mesh);
