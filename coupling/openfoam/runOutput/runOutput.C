@@ -21,6 +21,12 @@ Foam::scalar areaAverage(const Foam::volScalarField& f, const Foam::label patchi
     return gSum(f.boundaryField()[patchi]*magSf)/gSum(magSf);
 }
 
+// The number of the first multiple of interval after t: the next snapshot's
+Foam::label nextMultiple(const Foam::scalar t, const Foam::scalar interval)
+{
+    return Foam::label(std::floor(t/interval + 0.5)) + 1;
+}
+
 std::array<double, 3> array3(const Foam::vector& v)
 {
     return {v.x(), v.y(), v.z()};
@@ -173,8 +179,8 @@ Foam::demCoupling::runOutput::runOutput
             hamakerFrom_ = h[3];
             writeParameters(probe);
             const scalar t = runTime.value();
-            nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
-            nextParticleSnapshot_ = label(std::floor(t/particleInterval_ + 0.5)) + 1;
+            nextSnapshot_ = nextMultiple(t, interval_);
+            nextParticleSnapshot_ = nextMultiple(t, particleInterval_);
             Info<< "HDF5 output: " << path << " goes on from t = " << t << " s ("
                 << label(file_->snapshots()) << " snapshots and "
                 << label(file_->seriesRows()) << " series rows kept)" << nl << endl;
@@ -411,15 +417,14 @@ void Foam::demCoupling::runOutput::writeSnapshot()
     if (withParticles)
     {
         file_->writeSnapshot(t, particleRows(), gas);
-        nextParticleSnapshot_ =
-            label(std::floor(t/particleInterval_ + 0.5)) + 1;
+        nextParticleSnapshot_ = nextMultiple(t, particleInterval_);
     }
     else
     {
         file_->writeSnapshot(t, gas);
     }
     // the next is due at the next multiple of the interval
-    nextSnapshot_ = label(std::floor(t/interval_ + 0.5)) + 1;
+    nextSnapshot_ = nextMultiple(t, interval_);
 }
 
 
