@@ -68,6 +68,26 @@ liggghts_test(coulomb_limit_control_tangential_reduce coulomb_limit.in --var mat
 
 # np = 2 gives the serial forces and trajectories (to round-off)
 liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12)
+# ... and so do 2 x 2 unequal subdomains (subdomain_cuts: the coupled runs' columns x bands;
+# the z cut in the falling packing, so that atoms cross it). A cut in z reorders the force
+# sums of the packed beads across it: any z split, the uniform 1 x 2 grid too, ends 2000
+# steps 1e-10 m/s apart in velocity, 3e-14 m in position (the x split: bit for bit); a lost
+# ghost or a wrongly owned atom shows at 1e-6 N and 1e-3 m/s
+liggghts_test(subdomain_cuts_equal_serial packing.in --compare final.dump --np 1 --np-b 4
+              --var-b px 2 --var-b pz 2 --var-b cut 1 --var-b cuts "x 0.002 z 0.003" --tolerance 1e-9)
+foreach(bad
+    "count|x 0.001 0.002 z 0.003|x has 2 cut\\(s\\); the processor grid has 2 subdomain\\(s\\) in x, so it needs 1"
+    "outside|x 0.002 z 0.013|the z cuts must increase strictly inside the box"
+    "dimension|x 0.002 w 0.003|'w' is neither a cut \\(a number\\) nor x, y or z"
+    "twice|x 0.002 z 0.003 x 0.002|x is given twice"
+    "number|x 0.002 z 3mm|'3mm' is neither a cut")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 case)
+  list(GET parts 1 cuts)
+  list(GET parts 2 message)
+  liggghts_test(subdomain_cuts_bad_${case} packing.in --np 4 --var px 2 --var pz 2 --var cut 1 --var cuts "${cuts}"
+                --expect-error "ERROR.*subdomain_cuts: .*${message}")
+endforeach()
 # H = 0 costs nothing and changes nothing: bit-identical to no cohesion ...
 liggghts_test(zero_hamaker_equals_no_cohesion packing.in --compare final.dump
               --var cohesion vdw --var H 0 --var-b cohesion off --var-b H 0 --tolerance 0)

@@ -88,13 +88,13 @@ int main(int argc, char *argv[])
             // file flushed, the DEM and the coupling's state
             output.flush();
             cloud.writeCheckpoint();
-            progress.report(cloud.wallTimes());
+            progress.report(cloud);
         }
     }
 
     if (!runTime.writeTime())
     {
-        progress.report(cloud.wallTimes());
+        progress.report(cloud);
     }
     Info<< "End\n" << endl;
 

@@ -54,8 +54,9 @@ public:
 
     Foam::scalar cfdSeconds() const { return cfd_; }
 
-    void report(const Foam::demCoupling::demCloud::timings& t) const
+    void report(const Foam::demCoupling::demCloud& cloud) const
     {
+        const Foam::demCoupling::demCloud::timings& t = cloud.wallTimes();
         using Foam::scalar;
         const scalar wall = since(wallStart_);
         const scalar span = runTime_.endTime().value() - startTime_;
@@ -86,7 +87,31 @@ public:
             1e3*t.forces/n, 1e3*cfd_/n,
             100*(t.coupling() + cfd_)/std::max(t.dem + t.coupling() + cfd_, 1e-300)
         );
-        Foam::Info<< line << Foam::nl << Foam::endl;
+        Foam::Info<< line << Foam::nl;
+        if (Foam::Pstream::parRun())
+        {
+            const Foam::demCoupling::demCloud::balanceStats& b = cloud.balance();
+            Foam::scalar meanBytes = 0, maxBytes = 0;
+            cloud.trafficPerStep(meanBytes, maxBytes);
+            std::snprintf
+            (
+                line, sizeof line,
+                "Balance: particles per rank max/mean %.3f (mean over the steps), "
+                "%.3f at worst; %.2f %% of the particle centres outside their "
+                "rank's cells",
+                b.meanRatio(), b.worstRatio, 100*b.offRankFraction()
+            );
+            Foam::Info<< line << Foam::nl;
+            std::snprintf
+            (
+                line, sizeof line,
+                "Traffic: the coupling sends %.1f kB a rank per coupling step "
+                "(mean over the ranks), %.1f kB at most",
+                meanBytes/1e3, maxBytes/1e3
+            );
+            Foam::Info<< line << Foam::nl;
+        }
+        Foam::Info<< Foam::endl;
     }
 };
 

@@ -4,13 +4,15 @@ inletPressure/outletPressure function objects and the coupling log):
   V7  momentum balance between the phases, particle count constant
 With --serial <case>: the same physics with mpirun -np N as in serial (the pressure drop
 step by step while the bed is packed, and V3's mean within V3's tolerance).
-    bed.py <case> [--from <t>] [--serial <case>] [--tag <name>] [--no-v3]
+    bed.py <case> [--from <t>] [--serial <case>] [--tag <name>] [--no-v3] [--aligned]
            [--check <name> --tolerance <rel>]
+--aligned: every particle centre in its own rank's cells (Allrun -decompose auto, x, PxxPz).
 --check/--tolerance name the pressure-drop check and set its tolerance (default V3, 5 %):
 V8 uses them for cohesive beds, which must not hang on their walls.
 """
 import argparse
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -52,6 +54,9 @@ def main():
                     help="end (s) of the step-by-step comparison with --serial (default 12 steps)")
     ap.add_argument("--check", default="V3_pressure_drop", help="name of the pressure-drop check")
     ap.add_argument("--tolerance", type=float, default=0.05, help="of the pressure-drop check")
+    ap.add_argument("--aligned", action="store_true",
+                    help="the DEM's and the gas's decompositions cut alike: no particle centre "
+                         "outside its rank's cells (log.cfdDemFoam's Balance line)")
     args = ap.parse_args()
 
     log = coupling_log(args.case)
@@ -70,6 +75,21 @@ def main():
     counts = [r[1] for r in log]
     lost = max(abs(c - counts[0]) for c in counts)
     validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
+
+    if args.aligned:
+        # at the start every particle centre lies in its own rank's cells (the DEM's cuts are
+        # the gas's cell faces); later, between LIGGGHTS' neighbour list builds (where atoms
+        # change rank), a few drift across a cut by up to half the skin
+        log_lines = open(os.path.join(args.case, "log.cfdDemFoam")).read()
+        start = re.search(r"^Decomposition: .*?; (\d+) of (\d+) particle centres outside", log_lines, re.M)
+        balance = re.findall(r"^Balance: .*; ([0-9.]+) % of the particle centres outside.*$", log_lines, re.M)
+        if not start or not balance:
+            validation.fail(f"{args.case}/log.cfdDemFoam has no Decomposition or Balance line (not a parallel run?)")
+        print("# V7: " + re.search(r"^Balance: .*$", log_lines, re.M).group(0))
+        off = int(start.group(1))
+        validation.report(f"V7_decomposition_aligned_at_start{tag}", off, 0.0, 0.0, rel_error=off)
+        during = float(balance[-1]) / 100
+        validation.report(f"V7_decomposition_aligned_during{tag}", during, 0.0, 0.01, rel_error=during)
 
     if args.serial:
         # the same physics: the pressure drop step by step over the first steps (--early-until),

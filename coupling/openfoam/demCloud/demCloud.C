@@ -57,12 +57,14 @@ Foam::scalar readMinVoidage(const Foam::dictionary& dict)
 }
 
 // Exchanges per-rank lists: send[proci] goes to rank proci; returns what
-// each rank sent here, concatenated, with the sender of each block in from.
+// each rank sent here, concatenated, with the sender of each block in from;
+// bytesSent grows by the payload sent to other ranks.
 Foam::scalarList exchange
 (
     Foam::List<Foam::DynamicList<Foam::scalar>>& send,
     const Foam::label stride,
-    Foam::labelList& from
+    Foam::labelList& from,
+    Foam::scalar& bytesSent
 )
 {
     using namespace Foam;
@@ -85,6 +87,7 @@ Foam::scalarList exchange
         {
             if (proci != me && send[proci].size())
             {
+                bytesSent += send[proci].size()*sizeof(scalar);
                 UOPstream os(proci, buffers);
                 os << static_cast<const UList<scalar>&>(send[proci]);
             }
@@ -275,6 +278,14 @@ Foam::demCoupling::demCloud::demCloud
     Info<< "DEM: " << nParticles_ << " particles, " << particleMass_
         << " kg, DEM timestep " << dem_->timestep() << " s, "
         << demStepsPerCfdStep_ << " DEM steps per CFD step" << nl << endl;
+    if (Pstream::parRun())
+    {
+        Info<< "Decomposition: " << Pstream::nProcs() << " ranks, at most "
+            << balance_.lastMax << " particles a rank (max/mean "
+            << balance_.meanRatio() << "); " << balance_.lastOffRank << " of "
+            << nParticles_ << " particle centres outside their rank's cells"
+            << " (coupled through another rank)" << nl << endl;
+    }
 
     if (Pstream::master())
     {
@@ -429,9 +440,12 @@ void Foam::demCoupling::demCloud::sendParticlesToCells()
     List<DynamicList<scalar>> send(Pstream::nProcs());
     vector given(Zero);
     scalar mass = 0;
+    const boundBox& own = procBounds_[Pstream::myProcNo()];
+    label offRank = 0;
     for (label i = 0; i < dem.nLocal(); i++)
     {
         const point c(vec(dem.position(i)));
+        if (!own.contains(c)) offRank++;
         const scalar r = dem.radius(i);
         const vector v(vec(dem.velocity(i)));
         const vector J(vec(dem.fluidImpulse(i)));
@@ -455,8 +469,20 @@ void Foam::demCoupling::demCloud::sendParticlesToCells()
     particlesGiven_ += returnReduce(given, sumOp<vector>());
     particleMass_ = returnReduce(mass, sumOp<scalar>());
     nParticles_ = dem.nGlobal();
+    if (Pstream::parRun())
+    {
+        balance_.lastMax = returnReduce(label(dem.nLocal()), maxOp<label>());
+        balance_.lastOffRank = returnReduce(offRank, sumOp<label>());
+        const scalar ratio =
+            balance_.lastMax*Pstream::nProcs()/max(scalar(nParticles_), scalar(1));
+        balance_.steps++;
+        balance_.sumRatio += ratio;
+        balance_.worstRatio = max(balance_.worstRatio, ratio);
+        balance_.particleSteps += nParticles_;
+        balance_.offRankSteps += balance_.lastOffRank;
+    }
 
-    visitors_ = exchange(send, recordSize, visitorOrigin_);
+    visitors_ = exchange(send, recordSize, visitorOrigin_, balance_.bytesSent);
     time_.exchange += secondsSince(t0);
 }
 
@@ -575,7 +601,7 @@ void Foam::demCoupling::demCloud::computeForces
 
     t0 = steadyClock::now();
     labelList from;
-    const scalarList back(exchange(replies, replySize, from));
+    const scalarList back(exchange(replies, replySize, from, balance_.bytesSent));
     cfddem::DemEngine& dem = *dem_;
     boolList answered(dem.nLocal(), false);
     for (label k = 0; k < back.size()/replySize; k++)
@@ -805,6 +831,18 @@ void Foam::demCoupling::demCloud::readCheckpoint(const fileName& dir)
     // the wall times stay this invocation's, as its progress line
     Info<< "Going on from the checkpoint of t = " << mesh_.time().timeName()
         << " s (DEM step " << demStep << ")" << endl;
+}
+
+
+void Foam::demCoupling::demCloud::trafficPerStep
+(
+    scalar& meanBytes,
+    scalar& maxBytes
+) const
+{
+    const scalar mine = balance_.steps ? balance_.bytesSent/balance_.steps : 0;
+    meanBytes = returnReduce(mine, sumOp<scalar>())/Pstream::nProcs();
+    maxBytes = returnReduce(mine, maxOp<scalar>());
 }
 
 

@@ -79,6 +79,25 @@ public:
         scalar coupling() const { return exchange + locate + voidage + forces; }
     };
 
+    //- How the ranks share the particles, over the run's coupling steps: the
+    //  most particles a rank owns against the mean, and the particles whose
+    //  centre lies outside their rank's cells (coupled on another rank)
+    struct balanceStats
+    {
+        label steps = 0;
+        scalar sumRatio = 0, worstRatio = 0;
+        scalar particleSteps = 0, offRankSteps = 0;
+        label lastMax = 0, lastOffRank = 0;
+        //- This rank's payload sent to other ranks by the coupling's
+        //  exchanges (particles to cells, forces back), bytes
+        scalar bytesSent = 0;
+        scalar meanRatio() const { return steps ? sumRatio/steps : 1; }
+        scalar offRankFraction() const
+        {
+            return particleSteps > 0 ? offRankSteps/particleSteps : 0;
+        }
+    };
+
 private:
 
         const fvMesh& mesh_;
@@ -123,6 +142,7 @@ private:
         label demCommandsDone_;
 
         timings time_;
+        balanceStats balance_;
         bool resumed_;
         scalar checkpointInterval_;
         label checkpointsKept_;
@@ -205,6 +225,10 @@ public:
     label demStepsPerCfdStep() const { return demStepsPerCfdStep_; }
 
     const timings& wallTimes() const { return time_; }
+    const balanceStats& balance() const { return balance_; }
+    //- Bytes a rank sends per coupling step, mean and most over the ranks
+    //  (collective: every rank calls it)
+    void trafficPerStep(scalar& meanBytes, scalar& maxBytes) const;
 
     //- Relative momentum imbalance |taken - pending - given| / |given|
     scalar momentumImbalance() const;

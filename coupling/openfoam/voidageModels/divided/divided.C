@@ -120,6 +120,51 @@ Foam::label Foam::demCoupling::voidageModels::divided::findCell
     return search_.findCell(p, seed, true);
 }
 
+bool Foam::demCoupling::voidageModels::divided::addCapBeyondProcessorFace
+(
+    const point& centre,
+    const scalar radius,
+    const label celli,
+    scalarField& solidVolume
+) const
+{
+    // The visitor's side of the centre rank's single-cut case: the centre lies
+    // beyond one face of celli, a processor face, within a radius, and the
+    // sphere crosses no other face of celli (on the slab's hex mesh, then no
+    // other face of the centre's cell either): celli gets the cap, exactly
+    // what the serial run gives it
+    const vectorField& Cf = mesh_.faceCentres();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    label crossed = -1;
+    scalar depth = 0;
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const bool internal = mesh_.isInternalFace(facei);
+        if (!internal && !patches[patches.whichPatch(facei)].coupled())
+        {
+            continue;  // a wall, skipped as on the centre's side
+        }
+        const scalar d = (centre - Cf[facei]) & outwardNormal(facei, celli);
+        if (d > 0)
+        {
+            if (crossed >= 0) return false;
+            crossed = facei;
+            depth = d;
+        }
+        else if (d > -radius)
+        {
+            return false;
+        }
+    }
+    if (crossed < 0 || depth >= radius || mesh_.isInternalFace(crossed))
+    {
+        return false;
+    }
+    const scalar volume = 4.0/3.0*constant::mathematical::pi*pow3(radius);
+    solidVolume[celli] += cfddem::sphereCapFraction(depth/radius)*volume;
+    return true;
+}
+
 void Foam::demCoupling::voidageModels::divided::addParticle
 (
     const point& centre,
@@ -153,20 +198,28 @@ void Foam::demCoupling::voidageModels::divided::addParticle
             {
                 continue;
             }
-            if (!mesh_.isInternalFace(facei))
+            const bool internal = mesh_.isInternalFace(facei);
+            if (!internal && !patches[patches.whichPatch(facei)].coupled())
             {
-                // beyond a processor face the points share the particle
-                // consistently with the rank on the other side
-                processorFace = processorFace || patches[patches.whichPatch(facei)].coupled();
-                continue;
+                continue;  // a wall: the sphere stays on this side
             }
+            processorFace = processorFace || !internal;
             if (nCuts < maxCuts)
             {
                 normal[nCuts] = n;
                 distance[nCuts] = d;
-                beyondCell[nCuts] = own[facei] == centreCell ? nei[facei] : own[facei];
+                beyondCell[nCuts] =
+                    !internal ? -1 : own[facei] == centreCell ? nei[facei] : own[facei];
                 nCuts++;
             }
+        }
+        if (processorFace && nCuts == 1)
+        {
+            // One plane cuts the sphere, a processor face: the exact cap, as
+            // in serial; the rank beyond adds it (visitor branch below)
+            const scalar beyond = cfddem::sphereCapFraction(-distance[0]/radius);
+            solidVolume[centreCell] += (1 - beyond)*volume;
+            return;
         }
         if (!processorFace)
         {
@@ -231,6 +284,10 @@ void Foam::demCoupling::voidageModels::divided::addParticle
             seed = search_.findCell(inside, -1, true);
         }
         visitorSeed_ = max(seed, 0);
+        if (seed >= 0 && addCapBeyondProcessorFace(centre, radius, seed, solidVolume))
+        {
+            return;
+        }
     }
     for (const auto& u : quadrature_.unitPoints())
     {

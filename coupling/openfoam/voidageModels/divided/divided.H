@@ -9,10 +9,13 @@ Description
     - A sphere wholly inside its centre cell (every face plane at least a
       radius away) gives it all its volume.
     - A sphere cut by one face plane of its cell gives the neighbour across
-      that face the exact cap volume (cfddem::sphereCapFraction).
-    - Otherwise (cell corners, processor faces) alpha_i is the fraction of
-      its quadrature points (cfddem::SphereQuadrature: nShells equal-volume
-      shells x nDirections) that lie in the cell.
+      that face the exact cap volume (cfddem::sphereCapFraction), a processor
+      face too: the rank beyond adds the cap itself, so that a parallel run's
+      voidage is the serial one (a band cut through a bed, split by quadrature
+      points there, moved the first step's pressure drop by 1.4e-3).
+    - Otherwise (cell corners, and where they meet processor faces) alpha_i is
+      the fraction of its quadrature points (cfddem::SphereQuadrature: nShells
+      equal-volume shells x nDirections) that lie in the cell.
     The sliver of a particle overlapping a wall is not counted as gas. The
     cap rule assumes the neighbour's side faces continue the cell's (the
     structured hexahedral meshes of beds).
@@ -69,6 +72,16 @@ class divided
     //- Local cell of point p, walked across faces from the cell seed
     //  (-1: beyond the local mesh: another processor's cells or a wall)
     label findCell(const point& p, const label seed) const;
+
+    //- A visitor cut from its centre's cell by one processor face only: adds
+    //  the exact cap to celli, as the serial run does; false otherwise
+    bool addCapBeyondProcessorFace
+    (
+        const point& centre,
+        const scalar radius,
+        const label celli,
+        scalarField& solidVolume
+    ) const;
 
 public:
 
