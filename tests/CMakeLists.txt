@@ -206,9 +206,11 @@ add_test(NAME paraview.reads_xdmf_and_renders_snapshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
                      FIXTURES_REQUIRED ciRun SKIP_RETURN_CODE 77 TIMEOUT 300)
-# SPEC V9: a run in two parts (Allrun -resume) against one in one go, serial and on 2 ranks;
+# SPEC V9: a run in two parts (Allrun -resume) against one in one go, serial, on 2 and 4 ranks;
 # killed with SIGKILL and resumed; the restarts that must stop
-foreach(np 1 2)
+# np 4: Allrun's 2 x 2 split, its band cut inside the bed, so that read_restart's atoms move
+# to the cut subdomains (subdomain_cuts) with their contact histories
+foreach(np 1 2 4)
   add_test(NAME case.restart_equals_continuous_np${np}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart ${CMAKE_CURRENT_BINARY_DIR}/cases/restart_np${np} ${np})
   set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900)
