@@ -130,12 +130,17 @@ class Split:
         return owner
 
 
+def ghost_count(particles, width, height, faces_x, faces_z, diameter):
+    """Ghosts of a subdomain width x height (m) holding ``particles``: the beads within the
+    ghost cut-off (a diameter plus the neighbour skin) of each of its interior faces."""
+    return particles * (diameter + NEIGHBOUR_SKIN) * (faces_x / width + faces_z / height)
+
+
 def evaluate(px, pz, nx, rows, cell, diameter):
     """The split px x pz: even columns, bands by linear partition of particles + cells."""
     columns = even_columns(nx, px)
     row_work = [p + CELL_WEIGHT * nx for p in rows]
     bands = linear_partition(row_work, pz)
-    ghost = diameter + NEIGHBOUR_SKIN
     work = []
     start = 0
     for j, height in enumerate(bands):
@@ -147,7 +152,7 @@ def evaluate(px, pz, nx, rows, cell, diameter):
             share = width / nx
             particles = band_particles * share
             faces_x = (i > 0) + (i < px - 1)
-            ghosts = particles * ghost * (faces_x / (width * cell) + faces_z / (height * cell))
+            ghosts = ghost_count(particles, width * cell, height * cell, faces_x, faces_z, diameter)
             work_row.append(particles + CELL_WEIGHT * width * height + GHOST_WEIGHT * ghosts)
         work.append(work_row)
     return Split(px, pz, columns, bands, work)

@@ -120,10 +120,17 @@ Foam::label Foam::demCoupling::voidageModels::divided::findCell
     return search_.findCell(p, seed, true);
 }
 
+bool Foam::demCoupling::voidageModels::divided::isWall(const label facei) const
+{
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    return !mesh_.isInternalFace(facei) && !patches[patches.whichPatch(facei)].coupled();
+}
+
 bool Foam::demCoupling::voidageModels::divided::addCapBeyondProcessorFace
 (
     const point& centre,
     const scalar radius,
+    const scalar volume,
     const label celli,
     scalarField& solidVolume
 ) const
@@ -134,15 +141,13 @@ bool Foam::demCoupling::voidageModels::divided::addCapBeyondProcessorFace
     // other face of the centre's cell either): celli gets the cap, exactly
     // what the serial run gives it
     const vectorField& Cf = mesh_.faceCentres();
-    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
     label crossed = -1;
     scalar depth = 0;
     for (const label facei : mesh_.cells()[celli])
     {
-        const bool internal = mesh_.isInternalFace(facei);
-        if (!internal && !patches[patches.whichPatch(facei)].coupled())
+        if (isWall(facei))
         {
-            continue;  // a wall, skipped as on the centre's side
+            continue;  // skipped as on the centre's side
         }
         const scalar d = (centre - Cf[facei]) & outwardNormal(facei, celli);
         if (d > 0)
@@ -160,7 +165,6 @@ bool Foam::demCoupling::voidageModels::divided::addCapBeyondProcessorFace
     {
         return false;
     }
-    const scalar volume = 4.0/3.0*constant::mathematical::pi*pow3(radius);
     solidVolume[celli] += cfddem::sphereCapFraction(depth/radius)*volume;
     return true;
 }
@@ -177,12 +181,12 @@ void Foam::demCoupling::voidageModels::divided::addParticle
     const scalar share = volume*quadrature_.weight();
     if (centreCell >= 0)
     {
-        // The internal face planes of the centre cell the sphere reaches past.
-        // The sliver beyond a wall is no gas volume: walls count as not reached.
+        // The face planes of the centre cell the sphere reaches past, internal
+        // and processor faces. The sliver beyond a wall is no gas volume:
+        // walls count as not reached.
         const vectorField& Cf = mesh_.faceCentres();
         const labelList& own = mesh_.faceOwner();
         const labelList& nei = mesh_.faceNeighbour();
-        const polyBoundaryMesh& patches = mesh_.boundaryMesh();
         const labelList& faces = mesh_.cells()[centreCell];
         constexpr int maxCuts = 6;
         FixedList<vector, maxCuts> normal;     // unit, out of the centre cell
@@ -198,11 +202,11 @@ void Foam::demCoupling::voidageModels::divided::addParticle
             {
                 continue;
             }
-            const bool internal = mesh_.isInternalFace(facei);
-            if (!internal && !patches[patches.whichPatch(facei)].coupled())
+            if (isWall(facei))
             {
-                continue;  // a wall: the sphere stays on this side
+                continue;  // the sphere stays on this side
             }
+            const bool internal = mesh_.isInternalFace(facei);
             processorFace = processorFace || !internal;
             if (nCuts < maxCuts)
             {
@@ -284,7 +288,7 @@ void Foam::demCoupling::voidageModels::divided::addParticle
             seed = search_.findCell(inside, -1, true);
         }
         visitorSeed_ = max(seed, 0);
-        if (seed >= 0 && addCapBeyondProcessorFace(centre, radius, seed, solidVolume))
+        if (seed >= 0 && addCapBeyondProcessorFace(centre, radius, volume, seed, solidVolume))
         {
             return;
         }

@@ -73,12 +73,16 @@ class divided
     //  (-1: beyond the local mesh: another processor's cells or a wall)
     label findCell(const point& p, const label seed) const;
 
+    //- A boundary face that is not a processor face
+    bool isWall(const label facei) const;
+
     //- A visitor cut from its centre's cell by one processor face only: adds
     //  the exact cap to celli, as the serial run does; false otherwise
     bool addCapBeyondProcessorFace
     (
         const point& centre,
         const scalar radius,
+        const scalar volume,
         const label celli,
         scalarField& solidVolume
     ) const;
