@@ -10,10 +10,36 @@
 // mean (which let the bed's pressure drop fall about 8 % below its weight).
 const surfaceScalarField Dp("Dp", 1.0/fvc::interpolate(UEqn.A()/voidfraction));
 const surfaceScalarField DpEps("DpEps", Dp*fvc::interpolate(pressureFraction));
+// The ddt correction (as CFDEM's cfdemSolverPiso and OpenFOAM's pimpleFoam have
+// it, for the Euler ddt of SPEC section 3): interpolate(H) carries the cells' old
+// momentum eps_o U_o/dt, which differs from the face's own old flux phi_o/dt
+// wherever the flux changes from cell to cell; without it a steady face balance
+// reads eps_f |snGrad p| = drag + (phi - interpolate(eps U) . S)/(dt |S|), which
+// depends on dt: in a packed column of 1 mm beads (dt 5e-5 s) it moved single
+// cells' balance by up to 4.7 %. The correction is taken whole, not with
+// OpenFOAM's weight 1 - |correction|/|phi| (v1912's fvc::ddtCorr): on faces that
+// carry almost no flux (between columns of a packed bed) that weight switches on
+// and off with round-off, and 2 ranks parted from serial by 0.5 % in a layer's
+// balance. U is phi's reconstruction (below), so phi and U cannot drift apart.
+surfaceScalarField ddtFluxCorrection
+(
+    "ddtFluxCorrection",
+    (phi.oldTime() - fvc::flux(voidfraction.oldTime()*U.oldTime()))/runTime.deltaT()
+);
+forAll(ddtFluxCorrection.boundaryField(), patchi)
+{
+    if (U.boundaryField()[patchi].fixesValue())
+    {
+        ddtFluxCorrection.boundaryFieldRef()[patchi] = 0;
+    }
+}
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
-    Dp*((fvc::interpolate(UEqn.H()) + fvc::interpolate(bodyForce)) & mesh.Sf())
+    Dp*(
+        ((fvc::interpolate(UEqn.H()) + fvc::interpolate(bodyForce)) & mesh.Sf())
+      + ddtFluxCorrection
+    )
 );
 // Where the pressure does not fix the flux (inlet, walls, slip planes) it is the
 // boundary's own eps_b U_b . S.

@@ -69,6 +69,42 @@ def internal_field(path, kind="scalar"):
     return [tuple(float(c) for c in r) for r in rows]
 
 
+def internal_faces(case):
+    """{(owner, neighbour): (face index, area)} of the internal faces of a case's ascii
+    constant/polyMesh (quadrilaterals: the area of the mean of its two diagonals' cross)."""
+    import os
+    import re
+
+    def read(name):
+        with open(os.path.join(case, "constant", "polyMesh", name)) as f:
+            text = f.read()
+        m = re.search(r"\n(\d+)\s*\(", text)
+        if not m:
+            fail(f"{case}: constant/polyMesh/{name} is not an ascii list")
+        return text[m.end():], int(m.group(1))
+
+    def labels(name):
+        body, n = read(name)
+        return [int(v) for v in body.split(")")[0].split()[:n]]
+
+    owner, neighbour = labels("owner"), labels("neighbour")
+    body, n = read("points")
+    num = r"([^\s()]+)"
+    points = [tuple(float(c) for c in r) for r in
+              re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)[:n]]
+    body, _ = read("faces")
+    faces = [[int(v) for v in m.split()] for m in re.findall(r"\d+\(([^)]*)\)", body)[:len(neighbour)]]
+
+    def area(face):
+        a, b, c, d = (points[i] for i in face)
+        u = [c[k] - a[k] for k in range(3)]
+        v = [d[k] - b[k] for k in range(3)]
+        cross = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+        return 0.5 * sum(x * x for x in cross) ** 0.5
+
+    return {(owner[f], neighbour[f]): (f, area(faces[f])) for f in range(len(neighbour))}
+
+
 def latest_time(case):
     """The latest time folder of a case (not 0)."""
     import os

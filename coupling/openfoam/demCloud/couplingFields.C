@@ -28,8 +28,20 @@ Foam::IOobject fieldIO
 
 Foam::demCoupling::couplingFields::couplingFields(const fvMesh& mesh)
 :
-    Ksl(fieldIO(mesh, "Ksl"), mesh, dimensionedScalar(dimless/dimTime, Zero)),
-    Us(fieldIO(mesh, "Us"), mesh, dimensionedVector(dimVelocity, Zero)),
+    // Ksl and Us written: the gas's face balance in the packed-bed check
+    // (tests/validation/packedBalance.py)
+    Ksl
+    (
+        fieldIO(mesh, "Ksl", Foam::IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    Us
+    (
+        fieldIO(mesh, "Us", Foam::IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    ),
     explicitDrag
     (
         // written: the packed-bed balance check (tests/validation/packedBalance.py)
