@@ -25,6 +25,7 @@ UNITS = {
     "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
     "run.band_scale": "- (A3/A4 bands = the paper's x this; a reduced bed's analysisScale)",
     "run.width": "m", "run.height": "m (above the distributor)",
+    "run.bed_weight_per_area": "Pa (the beads' weight over the slot's cross-section)",
     "run.start_time": "s", "run.end_time": "s",
     "voidage_pdf.bin_centres": "-", "voidage_pdf.density": "1 (per unit voidage)",
     "voidage_pdf.emulsion_peak_voidage": "-", "voidage_pdf.bubble_peak_voidage": "-",
@@ -41,7 +42,8 @@ UNITS = {
     "bubble_events.tracked_time": "s",
     "bubble_events.coalescence_frequency": "1/s", "bubble_events.breakup_frequency": "1/s",
     "bubble_events.frequency_ratio": "- (coalescence / break-up)",
-    "pressure_drop.mean": "Pa", "pressure_drop.dominant_frequency": "Hz",
+    "pressure_drop.mean": "Pa", "pressure_drop.over_weight": "- (mean / run.bed_weight_per_area)",
+    "pressure_drop.dominant_frequency": "Hz",
     "pressure_drop.sampling_frequency": "Hz", "pressure_drop.duration": "s",
     "pressure_drop.frequency": "Hz", "pressure_drop.power": "Pa^2/Hz",
 }
@@ -76,8 +78,15 @@ class Analysis:
                 "distributor_height": run.distributor_height,
                 "band_scale": run.band_scale,
                 "width": run.width, "height": run.height,
+                "bed_weight_per_area": run.bed_weight_per_area,
                 "start_time": self.start_time,
                 "end_time": float(run.series_time[-1]) if len(run.series_time) else None}
+
+    def pressure_over_weight(self):
+        weight = self.run.bed_weight_per_area
+        if weight is None or self.pressure_mean is None:
+            return None
+        return self.pressure_mean / weight
 
     def summary(self):
         return {"format": FORMAT,
@@ -91,7 +100,8 @@ class Analysis:
                 "bubble_rise_velocity": {"n_links": int(len(self.tables.rise_velocity)),
                                          "bands": self.rise_bands},
                 "bubble_events": self.events,
-                "pressure_drop": dict(mean=self.pressure_mean, **self.spectrum.summary()),
+                "pressure_drop": dict(mean=self.pressure_mean, over_weight=self.pressure_over_weight(),
+                                      **self.spectrum.summary()),
                 "units": UNITS}
 
 

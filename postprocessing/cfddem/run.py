@@ -176,6 +176,19 @@ class Run:
         return _float_or_none(self.parameters.get("superficialVelocity"))
 
     @property
+    def bed_weight_per_area(self):
+        """The beads' weight over the slot's cross-section (Pa): nParticles beads of the run's
+        diameter and density over the domain's x-y extent; None where one is missing."""
+        p = self.parameters
+        n, d, rho = (_float_or_none(p.get(k)) for k in ("nParticles", "particleDiameter",
+                                                         "particleDensity"))
+        if n is None or d is None or rho is None or "domainMin" not in p or "domainMax" not in p:
+            return None
+        low, high = np.asarray(p["domainMin"], float), np.asarray(p["domainMax"], float)
+        area = (high[0] - low[0]) * (high[1] - low[1])
+        return float(n * rho * np.pi / 6.0 * d ** 3 * GRAVITY / area)
+
+    @property
     def bond(self):
         h = self.hamaker_constant
         d = _float_or_none(self.parameters.get("particleDiameter"))

@@ -13,7 +13,11 @@ H, superficial velocity U_g and Bond number (SPEC section 2, from ``analysis.jso
 ``--U`` picks the velocity of Figures 5, 6, 8, 10; where the preferred one is absent the highest
 present is used. ``study.json`` has the table of runs.
 
-    cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR]
+``--table`` prints the table in Markdown too (pressure drop over the beads' weight, mean speed,
+emulsion peak, bubble size and rise per band with 95 % CIs, event counts). An analysis.json of
+before the bed's weight was recorded is analysed again from its run's HDF5 file.
+
+    cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR] [--table]
 """
 import argparse
 import glob
@@ -41,9 +45,9 @@ def collect_runs(study):
         if not os.path.isdir(folder):
             continue
         json_path = os.path.join(folder, ANALYSIS_IN_RUN)
-        if not os.path.isfile(json_path):
-            h5 = os.path.join(folder, RUN_FILE_IN_CASE)
-            candidates = [h5] if os.path.isfile(h5) else sorted(glob.glob(os.path.join(folder, "*.h5")))
+        h5 = os.path.join(folder, RUN_FILE_IN_CASE)
+        candidates = [h5] if os.path.isfile(h5) else sorted(glob.glob(os.path.join(folder, "*.h5")))
+        if not os.path.isfile(json_path) or (candidates and _predates_weight(json_path)):
             if not candidates:
                 continue
             analyse_to_folder(candidates[0], os.path.dirname(json_path), plots=False)
@@ -65,6 +69,15 @@ def collect_runs(study):
     if not runs:
         raise AnalysisInputError(study, "no run sub-folders with analysis.json or a .h5 file")
     return runs
+
+
+def _predates_weight(json_path):
+    """An analysis.json of before the bed's weight was kept (analysed again from its run)."""
+    try:
+        with open(json_path) as f:
+            return "bed_weight_per_area" not in json.load(f).get("run", {})
+    except (OSError, ValueError):
+        return False
 
 
 def pick_velocity(runs, preferred):
@@ -96,11 +109,40 @@ def study_table(runs):
                                 for b in s["bubble_diameter"]["bands"]],
             "bubble_rise_velocity": [{k: b[k] for k in ("centre", "n", "mean", "ci95")}
                                      for b in s["bubble_rise_velocity"]["bands"]],
+            "pressure_drop_over_weight": s["pressure_drop"].get("over_weight"),
+            "coalescences": s["bubble_events"]["coalescences"],
+            "breakups": s["bubble_events"]["breakups"],
             "coalescence_frequency": s["bubble_events"]["coalescence_frequency"],
             "breakup_frequency": s["bubble_events"]["breakup_frequency"],
             "frequency_ratio": s["bubble_events"]["frequency_ratio"],
             "dominant_frequency": s["pressure_drop"]["dominant_frequency"]})
     return table
+
+
+def markdown_table(table):
+    """The study's table for a README: per run (by U_g, then Bo) the pressure drop over the
+    weight, the mean speed, the emulsion peak, the bubble diameter and rise velocity per band
+    (mean +- 95 % CI) and the coalescence and break-up counts."""
+    def value(x, scale=1.0, spec=".3g"):
+        return "-" if x is None else format(x * scale, spec)
+
+    def bands(items, scale, spec):
+        return ", ".join(f"{value(b['mean'], scale, spec)}±{value(b['ci95'], scale, spec)}"
+                         for b in items) or "-"
+
+    lines = ["| run | Bo | U_g (m/s) | pressure drop / W | mean speed (m/s) | emulsion peak | "
+             "D per band (mm, 95 % CI) | rise per band (m/s) | coal. / break-ups |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for row in sorted(table, key=lambda r: (r["superficial_velocity"], r["bond_number"])):
+        lines.append(
+            f"| {row['run']} | {row['bond_number']:.0f} | {row['superficial_velocity']:.2f} | "
+            f"{value(row['pressure_drop_over_weight'], spec='.2f')} | "
+            f"{value(row['mean_particle_speed'], spec='.3f')} | "
+            f"{value(row['emulsion_voidage'], spec='.2f')} | "
+            f"{bands(row['bubble_diameter'], 1e3, '.1f')} | "
+            f"{bands(row['bubble_rise_velocity'], 1.0, '.2f')} | "
+            f"{row['coalescences']} / {row['breakups']} |")
+    return "\n".join(lines)
 
 
 def _save(fig, path):
@@ -194,6 +236,8 @@ def main(argv=None):
                         help="superficial velocity (m/s) of Figures 5, 6, 8, 10 (default 0.9 for "
                              "5, 8, 10 and 0.7 for 6, else the highest present)")
     parser.add_argument("--out", help="output folder (default the study folder)")
+    parser.add_argument("--table", action="store_true",
+                        help="also print the table of runs in Markdown (for a README)")
     args = parser.parse_args(argv)
     runs = collect_runs(args.study)
     if args.U is not None and not at_velocity(runs, args.U):
@@ -212,9 +256,13 @@ def main(argv=None):
                           "bubble_diameter[].centre": "m", "bubble_diameter[].mean/ci95": "m",
                           "bubble_rise_velocity[].centre": "m", "bubble_rise_velocity[].mean/ci95": "m/s",
                           "coalescence_frequency": "1/s", "breakup_frequency": "1/s",
-                          "frequency_ratio": "-", "dominant_frequency": "Hz"}},
+                          "frequency_ratio": "-", "dominant_frequency": "Hz",
+                          "pressure_drop_over_weight": "- (null: the run's weight unknown)",
+                          "coalescences": "-", "breakups": "-"}},
                os.path.join(out_dir, "study.json"))
     print(f"{len(runs)} runs; wrote study.json and the figures in {out_dir}")
     for k, (u, p) in made.items():
         print(f"  {os.path.basename(p)}" + ("" if u is None else f" (U_g = {u} m/s)"))
+    if args.table:
+        print(markdown_table(study_table(runs)))
     return 0

@@ -8,6 +8,10 @@ import unittest
 
 import synthetic
 
+N_BEADS = 1000.0
+# the synthetic runs' weight per area: N beads of 580 um, 1556 kg/m^3 over the slot's x-y extent
+WEIGHT = N_BEADS * 1556.0 * 3.141592653589793 / 6 * 580e-6 ** 3 * 9.81 / (
+    synthetic.N_COLUMNS * synthetic.CELL * synthetic.THICKNESS)
 RUNS = {"SB20_U09": (0.0, 0.9, 0.45), "CSB30_U09": (3.6e-19, 0.9, 0.50),
         "CSB45_U09": (9.7e-19, 0.9, 0.55), "CSB30_U06": (3.6e-19, 0.6, 0.48)}
 
@@ -23,7 +27,7 @@ class StudyPlots(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.study = os.path.join(cls.tmp.name, "study")
         for name, (h, u, emulsion) in RUNS.items():
-            parameters = {"hamakerConstant": h, "superficialVelocity": u}
+            parameters = {"hamakerConstant": h, "superficialVelocity": u, "nParticles": N_BEADS}
             if name != "SB20_U09":  # a run file of before the walls' constants: null in the table
                 parameters.update(hamakerWall=0.5 * h, hamakerSlot=1e-20)
             run = synthetic.full_run(parameters, emulsion_peak=emulsion)
@@ -58,6 +62,36 @@ class StudyPlots(unittest.TestCase):
             self.assertLess(abs(rows[name]["emulsion_voidage"] - emulsion), 0.011)
         self.assertTrue(os.path.isfile(os.path.join(self.study, "CSB30_U06", "postProcessing",
                                                     "analysis", "analysis.json")))
+
+    def test_pressure_drop_over_weight_and_events(self):
+        for row in self.summary["runs"]:
+            self.assertAlmostEqual(row["pressure_drop_over_weight"], 1000.0 / WEIGHT, delta=0.02 * 1000.0 / WEIGHT)
+            self.assertIsInstance(row["coalescences"], int)
+            self.assertIsInstance(row["breakups"], int)
+
+    def test_markdown_table(self):
+        result = study_cli(self.study, "--table", "--out", os.path.join(self.tmp.name, "table"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        rows = [line for line in result.stdout.splitlines() if line.startswith("| ")]
+        self.assertEqual(len(rows), 1 + len(RUNS))                       # the header, a row a run
+        self.assertIn("pressure drop / W", rows[0])
+        by_run = {line.split("|")[1].strip(): line.split("|") for line in rows[1:]}
+        self.assertEqual(by_run["CSB45_U09"][2].strip(), "94")           # Bo
+        self.assertAlmostEqual(float(by_run["SB20_U09"][4]), 1000.0 / WEIGHT, delta=0.02 * 1000.0 / WEIGHT)
+        order = [line.split("|")[1].strip() for line in rows[1:]]
+        self.assertEqual(order[0], "CSB30_U06")                          # by U_g, then Bo
+
+    def test_analysis_without_the_weight_is_analysed_again(self):
+        path = os.path.join(self.study, "CSB45_U09", "postProcessing", "analysis", "analysis.json")
+        with open(path) as f:
+            old = json.load(f)
+        del old["run"]["bed_weight_per_area"]
+        with open(path, "w") as f:
+            json.dump(old, f)
+        result = study_cli(self.study, "--out", os.path.join(self.tmp.name, "again"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(path) as f:
+            self.assertAlmostEqual(json.load(f)["run"]["bed_weight_per_area"], WEIGHT, delta=1e-9 * WEIGHT)
 
     def test_figure_velocities(self):
         figures = self.summary["figures"]
