@@ -246,9 +246,10 @@ def main(argv=None):
     out_dir = args.out or args.study
     os.makedirs(out_dir, exist_ok=True)
     made = study_plots(runs, out_dir, args.U)
+    table = study_table(runs)
     write_json({"format": "cfdDem-study-1",
                 "figures": {k: {"superficial_velocity": u, "file": os.path.basename(p)} for k, (u, p) in made.items()},
-                "runs": study_table(runs),
+                "runs": table,
                 "units": {"hamaker_constant": "J", "hamaker_slot": "J (beads-slot faces; null: not recorded)",
                           "hamaker_wall": "J (beads-side walls and distributor; null: not recorded)",
                           "superficial_velocity": "m/s", "bond_number": "-",
@@ -264,5 +265,5 @@ def main(argv=None):
     for k, (u, p) in made.items():
         print(f"  {os.path.basename(p)}" + ("" if u is None else f" (U_g = {u} m/s)"))
     if args.table:
-        print(markdown_table(study_table(runs)))
+        print(markdown_table(table))
     return 0
