@@ -34,13 +34,17 @@ class AnalysisInputError(Exception):
         self.what = what
 
 
+def particle_weight(particle_diameter, particle_density):
+    """m g of a sphere (N), of a diameter or an array of them."""
+    return particle_density * np.pi / 6.0 * np.asarray(particle_diameter, float) ** 3 * GRAVITY
+
+
 def bond_number(hamaker_constant, particle_diameter, particle_density):
     """Bond number Bo = F_max / (m g) of equal spheres (SPEC section 2, paper Table 3):
     F_max = H R* / (6 h_min^2) with R* = R/2, m from the diameter and the density."""
     radius = 0.5 * particle_diameter
     f_max = hamaker_constant * (radius / 2.0) / (6.0 * MIN_SEPARATION ** 2)
-    weight = particle_density * np.pi / 6.0 * particle_diameter ** 3 * GRAVITY
-    return f_max / weight
+    return float(f_max / particle_weight(particle_diameter, particle_density))
 
 
 def resolve_run_file(path):
@@ -186,7 +190,7 @@ class Run:
             return None
         low, high = np.asarray(p["domainMin"], float), np.asarray(p["domainMax"], float)
         area = (high[0] - low[0]) * (high[1] - low[1])
-        return float(n * rho * np.pi / 6.0 * d ** 3 * GRAVITY / area)
+        return float(n * particle_weight(d, rho) / area)
 
     @property
     def bond(self):

@@ -47,16 +47,16 @@ def collect_runs(study):
         json_path = os.path.join(folder, ANALYSIS_IN_RUN)
         h5 = os.path.join(folder, RUN_FILE_IN_CASE)
         candidates = [h5] if os.path.isfile(h5) else sorted(glob.glob(os.path.join(folder, "*.h5")))
-        if not os.path.isfile(json_path) or (candidates and _predates_weight(json_path)):
-            if not candidates:
-                continue
+        summary = _read_summary(json_path)
+        # analysed again where missing, or written before the bed's weight was kept
+        if candidates and (summary is None or "bed_weight_per_area" not in summary.get("run", {})):
             analyse_to_folder(candidates[0], os.path.dirname(json_path), plots=False)
-        try:
-            with open(json_path) as f:
-                summary = json.load(f)
-            run = summary["run"]
-        except (OSError, ValueError, KeyError) as error:
-            raise AnalysisInputError(json_path, f"not an analysis.json of cfdDemAnalyse: {error}")
+            summary = _read_summary(json_path)
+        elif summary is None and not os.path.isfile(json_path):
+            continue
+        if summary is None or "run" not in summary:
+            raise AnalysisInputError(json_path, "not an analysis.json of cfdDemAnalyse")
+        run = summary["run"]
         for section in ("voidage_pdf", "solid_velocity", "bubble_diameter", "bubble_rise_velocity",
                         "bubble_events", "pressure_drop"):
             if section not in summary:
@@ -71,13 +71,13 @@ def collect_runs(study):
     return runs
 
 
-def _predates_weight(json_path):
-    """An analysis.json of before the bed's weight was kept (analysed again from its run)."""
+def _read_summary(json_path):
+    """The analysis.json's content; None where it is missing or not JSON."""
     try:
         with open(json_path) as f:
-            return "bed_weight_per_area" not in json.load(f).get("run", {})
+            return json.load(f)
     except (OSError, ValueError):
-        return False
+        return None
 
 
 def pick_velocity(runs, preferred):

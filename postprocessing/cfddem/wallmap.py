@@ -20,7 +20,6 @@ capacity estimate, and the mean speed, against H_slot / H, one line per bead H).
 """
 import argparse
 import json
-import math
 import os
 
 import numpy as np
@@ -29,11 +28,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from .run import AnalysisInputError, RUN_FILE_IN_CASE, bond_number, load_run  # noqa: E402
+from .run import (AnalysisInputError, GRAVITY, MIN_SEPARATION, RUN_FILE_IN_CASE,  # noqa: E402
+                  bond_number, load_run, particle_weight)
 
-H_MIN = 0.4e-9          # m, SPEC section 2
 CUTOFF_FRACTION = 0.05  # of the weight: SPEC section 2's default cut-off
-G = 9.81
 
 
 def find_runs(folder):
@@ -54,12 +52,12 @@ def friction_capacity(y, radius, density, slot_min, slot_max, hamaker_slot, fric
     """(beads at a slot face, capacity / weight) of the estimate above, for bead centres y (m)
     between the faces at slot_min and slot_max."""
     radius = np.asarray(radius, float)
-    mass = density * 4.0 / 3.0 * math.pi * radius ** 3
-    weight = float(np.sum(mass)) * G
+    bead_weight = particle_weight(2 * radius, density)
+    weight = float(np.sum(bead_weight))
     if hamaker_slot <= 0:
         return 0, 0.0
-    force = hamaker_slot * radius / (6 * H_MIN ** 2)            # at h_min, each bead
-    cutoff = np.sqrt(hamaker_slot * radius / (6 * CUTOFF_FRACTION * mass * G))
+    force = hamaker_slot * radius / (6 * MIN_SEPARATION ** 2)   # at h_min, each bead
+    cutoff = np.sqrt(hamaker_slot * radius / (6 * CUTOFF_FRACTION * bead_weight))
     gap = np.minimum(np.asarray(y) - slot_min, slot_max - np.asarray(y)) - radius
     at_face = gap <= cutoff
     return int(np.count_nonzero(at_face)), float(friction * np.sum(force[at_face]) / weight)
@@ -80,8 +78,7 @@ def summarise(case, t_from, friction):
     domain_min = np.asarray(run.parameters["domainMin"], float)
     domain_max = np.asarray(run.parameters["domainMax"], float)
     area = (domain_max[0] - domain_min[0]) * (domain_max[1] - domain_min[1])
-    mass = density * 4.0 / 3.0 * math.pi * first.radius ** 3
-    weight_per_area = float(np.sum(mass)) * G / area
+    weight_per_area = float(np.sum(particle_weight(2 * first.radius, density))) / area
     late = run.series_time >= t_from
     if not np.any(late):
         raise AnalysisInputError(run.path, f"has no pressure-drop samples after t = {t_from} s")

@@ -93,6 +93,15 @@ class StudyPlots(unittest.TestCase):
         with open(path) as f:
             self.assertAlmostEqual(json.load(f)["run"]["bed_weight_per_area"], WEIGHT, delta=1e-9 * WEIGHT)
 
+    def test_unreadable_analysis_is_analysed_again(self):
+        path = os.path.join(self.study, "SB20_U09", "postProcessing", "analysis", "analysis.json")
+        with open(path, "w") as f:
+            f.write("{ cut short")
+        result = study_cli(self.study, "--out", os.path.join(self.tmp.name, "unreadable"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(path) as f:
+            self.assertEqual(json.load(f)["run"]["hamaker_constant"], 0.0)
+
     def test_figure_velocities(self):
         figures = self.summary["figures"]
         self.assertEqual(figures["figure5"]["superficial_velocity"], 0.9)

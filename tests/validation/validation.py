@@ -49,6 +49,14 @@ def fail(message):
     sys.exit(1)
 
 
+def _vectors(body, n):
+    """The first n "(x y z)" of an OpenFOAM ascii list's body, as tuples of floats."""
+    import re
+    num = r"([^\s()]+)"
+    rows = re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)[:n]
+    return [tuple(float(c) for c in r) for r in rows]
+
+
 def internal_field(path, kind="scalar"):
     """Cell values of an OpenFOAM ascii volScalarField (a list of floats) or, with
     kind="vector", of a volVectorField (a list of (x, y, z))."""
@@ -64,9 +72,7 @@ def internal_field(path, kind="scalar"):
     body = text[m.end():]
     if kind == "scalar":
         return [float(v) for v in body.split(")")[0].split()[:n]]
-    num = r"([^\s()]+)"
-    rows = re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)[:n]
-    return [tuple(float(c) for c in r) for r in rows]
+    return _vectors(body, n)
 
 
 def internal_faces(case):
@@ -88,10 +94,7 @@ def internal_faces(case):
         return [int(v) for v in body.split(")")[0].split()[:n]]
 
     owner, neighbour = labels("owner"), labels("neighbour")
-    body, n = read("points")
-    num = r"([^\s()]+)"
-    points = [tuple(float(c) for c in r) for r in
-              re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)[:n]]
+    points = _vectors(*read("points"))
     body, _ = read("faces")
     faces = [[int(v) for v in m.split()] for m in re.findall(r"\d+\(([^)]*)\)", body)[:len(neighbour)]]
 
