@@ -198,7 +198,7 @@ add_test(NAME case.bubblingBed_ci_end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/endToEnd ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 add_test(NAME case.study_runs_and_resumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/studyResume ${CMAKE_CURRENT_BINARY_DIR}/cases/studyResume)
-set_tests_properties(case.bubblingBed_ci_end_to_end case.study_runs_and_resumes PROPERTIES TIMEOUT 900)
+set_tests_properties(case.bubblingBed_ci_end_to_end case.study_runs_and_resumes PROPERTIES TIMEOUT 900 COST 100)
 set_tests_properties(case.bubblingBed_ci_end_to_end PROPERTIES FIXTURES_SETUP ciRun)
 # ParaView (Debian's pvpython) reads that run's XDMF, checked against its HDF5 file, and
 # cfdDemSnapshot renders it; skipped (exit 77) where ParaView is not installed
@@ -213,7 +213,15 @@ set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
 foreach(np 1 2 4)
   add_test(NAME case.restart_equals_continuous_np${np}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart ${CMAKE_CURRENT_BINARY_DIR}/cases/restart_np${np} ${np})
-  set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900)
+  # ranks beyond the cores' count run 6x slower beside another test (746 s against 117 s
+  # for np 4 on 2 cores): a test of N ranks takes N cores of ctest -j; COST starts the
+  # longest first on a clean clone (no CTestCostData yet)
+  set(cores ${np})
+  if(cores GREATER 2)
+    set(cores 2)
+  endif()
+  set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900
+                       PROCESSORS ${cores} COST 300)
 endforeach()
 # OpenFOAM's DPMFoam on the same bed (cases/dpmFoamBed), converted and compared: 20 steps
 add_test(NAME case.dpmfoam_converts_and_compares
@@ -228,4 +236,4 @@ set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
 # Allrun -start fluidized: cohesion switched on during the run (couplingProperties demCommands)
 add_test(NAME case.fluidized_start_switches_cohesion_on
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart)
-set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOUT 600)
+set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOUT 600 COST 100)
