@@ -15,6 +15,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <vector>
 
@@ -213,6 +214,27 @@ double DemEngine::pairProperty(const std::string& name, int typeI, int typeJ, do
         || typeJ > property->size_array_cols)
         return fallback;
     return property->compute_array(typeI - 1, typeJ - 1);
+}
+
+std::vector<DemEngine::WallForce> DemEngine::wallForces() const
+{
+    // fix wall/gran's store_force keeps each particle's wall force in the fix
+    // property/atom force_<ID> (zeroed, then summed, at every step)
+    LAMMPS_NS::Modify* modify = impl_->lmp->modify;
+    std::vector<WallForce> walls;
+    for (int f = 0; f < modify->nfix; f++)
+    {
+        const LAMMPS_NS::Fix* wall = modify->fix[f];
+        if (std::strncmp(wall->style, "wall/gran", 9) != 0) continue;
+        const std::string stored = std::string("force_") + wall->id;
+        const LAMMPS_NS::Fix* store = modify->find_fix_id_style(stored.c_str(), "property/atom");
+        if (!store || !store->array_atom) continue;
+        WallForce w{wall->id, {0.0, 0.0, 0.0}};
+        for (int i = 0; i < nLocal(); i++)
+            for (int k = 0; k < 3; k++) w.force[k] += store->array_atom[i][k];
+        walls.push_back(w);
+    }
+    return walls;
 }
 
 const double* DemEngine::fluidImpulse(int i) const { return impl_->fluid->fluidImpulse()[i]; }

@@ -16,6 +16,7 @@ from .frequency import dominant_frequency
 from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
 from .voidage_pdf import analyse_voidage_pdf
+from .weight_budget import weight_budget
 
 FORMAT = "cfdDem-analysis-1"
 UNITS = {
@@ -46,6 +47,11 @@ UNITS = {
     "pressure_drop.dominant_frequency": "Hz",
     "pressure_drop.sampling_frequency": "Hz", "pressure_drop.duration": "s",
     "pressure_drop.frequency": "Hz", "pressure_drop.power": "Pa^2/Hz",
+    "weight_budget": "- (of the beads' weight; null: the run wrote no wall forces): "
+                     "pressure_drop_over_weight = 1 - walls_carry_total + momentum_rate_over_weight"
+                     " + gas_weight_over_weight + balance_residual",
+    "weight_budget.walls_carry": "- (each wall's upward force on the beads / their weight)",
+    "weight_budget.window_start": "s", "weight_budget.window_end": "s",
 }
 
 
@@ -63,6 +69,7 @@ class Analysis:
     events: dict
     spectrum: object
     pressure_mean: float
+    budget: dict
 
     def run_summary(self):
         run = self.run
@@ -102,6 +109,7 @@ class Analysis:
                 "bubble_events": self.events,
                 "pressure_drop": dict(mean=self.pressure_mean, over_weight=self.pressure_over_weight(),
                                       **self.spectrum.summary()),
+                "weight_budget": self.budget,
                 "units": UNITS}
 
 
@@ -119,7 +127,8 @@ def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
     return Analysis(run, float(start_time), pdf, velocity, frames, tables,
                     bubble_analysis.diameter_statistics(tables, run.band_scale),
                     bubble_analysis.rise_statistics(tables, run.band_scale),
-                    bubble_analysis.event_statistics(tables), spectrum, pressure_mean)
+                    bubble_analysis.event_statistics(tables), spectrum, pressure_mean,
+                    weight_budget(run, start_time))
 
 
 def write_json(data, path):
@@ -161,6 +170,12 @@ def human_summary(summary):
     lines.append(f"A5 coalescences {ev['coalescences']}, break-ups {ev['breakups']} in "
                  f"{fmt(ev['tracked_time'])} s, ratio {fmt(ev['frequency_ratio'])}")
     lines.append(f"A6 pressure-drop dominant frequency {fmt(summary['pressure_drop']['dominant_frequency'])} Hz")
+    budget = summary.get("weight_budget")
+    if budget:
+        lines.append(f"weight: the pressure drop carries {budget['pressure_drop_over_weight']:.3f} W, "
+                     f"the walls {budget['walls_carry_total']:.3f} W; momentum rate "
+                     f"{budget['momentum_rate_over_weight']:+.3f} W, gas {budget['gas_weight_over_weight']:.3f} W, "
+                     f"residual {budget['balance_residual']:+.4f} W")
     return "\n".join(lines)
 
 

@@ -110,6 +110,7 @@ def study_table(runs):
             "bubble_rise_velocity": [{k: b[k] for k in ("centre", "n", "mean", "ci95")}
                                      for b in s["bubble_rise_velocity"]["bands"]],
             "pressure_drop_over_weight": s["pressure_drop"].get("over_weight"),
+            "walls_carry": (s.get("weight_budget") or {}).get("walls_carry_total"),
             "coalescences": s["bubble_events"]["coalescences"],
             "breakups": s["bubble_events"]["breakups"],
             "coalescence_frequency": s["bubble_events"]["coalescence_frequency"],
@@ -121,7 +122,7 @@ def study_table(runs):
 
 def markdown_table(table):
     """The study's table for a README: per run (by U_g, then Bo) the pressure drop over the
-    weight, the mean speed, the emulsion peak, the bubble diameter and rise velocity per band
+    weight and the share the walls carry, the mean speed, the emulsion peak, the bubble diameter and rise velocity per band
     (mean +- 95 % CI) and the coalescence and break-up counts."""
     def value(x, scale=1.0, spec=".3g"):
         return "-" if x is None else format(x * scale, spec)
@@ -130,13 +131,14 @@ def markdown_table(table):
         return ", ".join(f"{value(b['mean'], scale, spec)}±{value(b['ci95'], scale, spec)}"
                          for b in items) or "-"
 
-    lines = ["| run | Bo | U_g (m/s) | pressure drop / W | mean speed (m/s) | emulsion peak | "
-             "D per band (mm, 95 % CI) | rise per band (m/s) | coal. / break-ups |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| run | Bo | U_g (m/s) | pressure drop / W | walls carry / W | mean speed (m/s) | "
+             "emulsion peak | D per band (mm, 95 % CI) | rise per band (m/s) | coal. / break-ups |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for row in sorted(table, key=lambda r: (r["superficial_velocity"], r["bond_number"])):
         lines.append(
             f"| {row['run']} | {row['bond_number']:.0f} | {row['superficial_velocity']:.2f} | "
             f"{value(row['pressure_drop_over_weight'], spec='.2f')} | "
+            f"{value(row['walls_carry'], spec='.3f')} | "
             f"{value(row['mean_particle_speed'], spec='.3f')} | "
             f"{value(row['emulsion_voidage'], spec='.2f')} | "
             f"{bands(row['bubble_diameter'], 1e3, '.1f')} | "
@@ -259,6 +261,7 @@ def main(argv=None):
                           "coalescence_frequency": "1/s", "breakup_frequency": "1/s",
                           "frequency_ratio": "-", "dominant_frequency": "Hz",
                           "pressure_drop_over_weight": "- (null: the run's weight unknown)",
+                          "walls_carry": "- (of the beads' weight; null: no wall forces)",
                           "coalescences": "-", "breakups": "-"}},
                os.path.join(out_dir, "study.json"))
     print(f"{len(runs)} runs; wrote study.json and the figures in {out_dir}")

@@ -78,6 +78,7 @@ class StudyPlots(unittest.TestCase):
         by_run = {line.split("|")[1].strip(): line.split("|") for line in rows[1:]}
         self.assertEqual(by_run["CSB45_U09"][2].strip(), "94")           # Bo
         self.assertAlmostEqual(float(by_run["SB20_U09"][4]), 1000.0 / WEIGHT, delta=0.02 * 1000.0 / WEIGHT)
+        self.assertEqual(by_run["SB20_U09"][5].strip(), "-")                # no wall forces written
         order = [line.split("|")[1].strip() for line in rows[1:]]
         self.assertEqual(order[0], "CSB30_U06")                          # by U_g, then Bo
 

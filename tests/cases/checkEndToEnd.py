@@ -100,4 +100,10 @@ check("A6 a dominant frequency", number(dp["dominant_frequency"]) and 0.5 < dp["
       f"{dp['dominant_frequency']} Hz")
 check("mean pressure drop = bed weight per area within 10 %", abs(dp["mean"] / weight - 1) < 0.10,
       f"{dp['mean']:.1f} Pa against {weight:.1f} Pa")
+budget = a.get("weight_budget") or {}
+walls = budget.get("walls_carry", {})
+check("the weight budget of the six walls' forces (postProcessing/demWallForces) closes within 2 %",
+      sorted(walls) == ["ceiling", "floor", "xhi", "xlo", "yhi", "ylo"]
+      and abs(budget.get("balance_residual", 1)) < 0.02,
+      f"walls {budget.get('walls_carry_total')}, residual {budget.get('balance_residual')}")
 sys.exit(1 if failures else 0)

@@ -6,8 +6,12 @@ not carried by its walls. Against a run of cases/bubblingBed after the start-up 
   - the particles move: their mean speed over the snapshots is above --min-speed (a bed held
     as a packed plug: about 1e-3 m/s and below).
 The pressure drop may fall below the weight: a shallow cohesive bed lifts as a slug and the
-distributor catches it when it falls back (printed, not checked).
-    cohesiveBed.py <case> [--from 0.1] [--tolerance 0.15] [--min-speed 0.02] [--tag _name]
+distributor catches it when it falls back (printed, not checked). Where the pressure drop
+is not the weight, the beads' weight budget says why (cfddem.weight_budget: dp A = W -
+what the walls carry + the rate of the beads' vertical momentum + the gas's weight); it
+must close within --budget of W.
+    cohesiveBed.py <case> [--from 0.1] [--tolerance 0.15] [--min-speed 0.02] [--budget 0.02]
+                   [--tag _name]
 """
 import argparse
 import os
@@ -16,9 +20,13 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+sys.path.insert(0, os.path.join(here, "..", "..", "postprocessing"))
 import bed  # noqa: E402
 import validation  # noqa: E402
+from cfddem.run import load_run  # noqa: E402
+from cfddem.weight_budget import weight_budget  # noqa: E402
 
 
 def mean_speed(case, t_from):
@@ -40,9 +48,19 @@ def main():
     ap.add_argument("--from", dest="t_from", type=float, default=0.1)
     ap.add_argument("--tolerance", type=float, default=0.15)
     ap.add_argument("--min-speed", type=float, default=0.02)
+    ap.add_argument("--budget", type=float, default=0.02)
     ap.add_argument("--tag", default="")
     args = ap.parse_args()
     drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
+    budget = weight_budget(load_run(args.case), args.t_from)
+    if budget is None:
+        validation.fail(f"{args.case}: no wall forces (postProcessing/demWallForces) for the weight budget")
+    print(f"# V8{args.tag} weight budget over {budget['window_start']:.3g}-{budget['window_end']:.3g} s, "
+          f"of the beads' weight: pressure drop {budget['pressure_drop_over_weight']:.4f} = 1 - walls "
+          f"{budget['walls_carry_total']:+.4f} ("
+          + ", ".join(f"{w} {v:+.4f}" for w, v in budget["walls_carry"].items())
+          + f") + momentum rate {budget['momentum_rate_over_weight']:+.4f} + gas "
+          f"{budget['gas_weight_over_weight']:.4f} + residual {budget['balance_residual']:+.4f}")
     speed = mean_speed(args.case, args.t_from)
     print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
           f"{drop / weight:.3f} times the weight per area ({weight:.1f} Pa); mean particle speed "
@@ -51,6 +69,9 @@ def main():
     validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
     shortfall = max(0.0, 1.0 - speed / args.min_speed)
     validation.report(f"V8_particles_move{args.tag}", speed, args.min_speed, 0.0, rel_error=shortfall)
+    validation.report(f"V8_weight_budget_closes{args.tag}", budget["pressure_drop_over_weight"],
+                      budget["pressure_drop_over_weight"] - budget["balance_residual"], args.budget,
+                      rel_error=abs(budget["balance_residual"]))
     sys.exit(validation.exit_status())
 
 

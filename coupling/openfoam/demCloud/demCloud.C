@@ -299,6 +299,28 @@ Foam::demCoupling::demCloud::demCloud
             << " gasTaken[Ns](x y z) gasPending[Ns](x y z)"
             << " particlesGiven[Ns](x y z) momentumImbalance" << nl;
         log_().precision(16);
+
+        // the walls' force on the beads, by wall (DEM/material.in: store_force yes): the
+        // share of the beads' weight the walls carry, beside the gas's pressure drop
+        const std::vector<cfddem::DemEngine::WallForce> walls(dem_->wallForces());
+        if (!walls.empty())
+        {
+            const fileName wallDir
+            (
+                caseDir/"postProcessing"/"demWallForces"/runTime.timeName()
+            );
+            mkDir(wallDir);
+            wallLog_.reset(new OFstream(wallDir/"wallForces.dat"));
+            wallLog_() << "# time";
+            for (const auto& w : walls)
+            {
+                wallLog_() << ' ' << word(w.wall) << "(x y z)";
+            }
+            wallLog_()
+                << "  [N]: each wall's force on the beads at the CFD step's last"
+                << " DEM step" << nl;
+            wallLog_().precision(10);
+        }
     }
 }
 
@@ -866,4 +888,24 @@ void Foam::demCoupling::demCloud::writeLog() const
     }
     os << ' ' << momentumImbalance() << nl;
     os.flush();
+    writeWallForces();
+}
+
+void Foam::demCoupling::demCloud::writeWallForces() const
+{
+    const std::vector<cfddem::DemEngine::WallForce> walls(dem_->wallForces());
+    List<vector> forces(walls.size());
+    forAll(forces, w)
+    {
+        forces[w] = vector(walls[w].force[0], walls[w].force[1], walls[w].force[2]);
+    }
+    Pstream::listCombineGather(forces, plusEqOp<vector>());
+    if (!wallLog_.valid()) return;
+    OFstream& os = wallLog_.ref();
+    os  << mesh_.time().timeName();
+    for (const vector& f : forces)
+    {
+        os << ' ' << f.x() << ' ' << f.y() << ' ' << f.z();
+    }
+    os << nl;
 }

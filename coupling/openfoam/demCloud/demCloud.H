@@ -147,6 +147,7 @@ private:
         scalar checkpointInterval_;
         label checkpointsKept_;
         mutable autoPtr<OFstream> log_;
+        mutable autoPtr<OFstream> wallLog_;
 
     // Private Member Functions
 
@@ -165,6 +166,7 @@ private:
             const bool giveToDem
         );
         void writeLog() const;
+        void writeWallForces() const;
         //- The checkpoint of the start time, if the run goes on from one:
         //  the coupling's state back (writeCheckpoint), checked against the
         //  DEM and the mesh

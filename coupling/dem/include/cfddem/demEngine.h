@@ -14,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cfddem {
 
@@ -76,6 +77,15 @@ public:
     // or fallback when the input defines no such property (e.g. hamakerConstant) or the
     // types lie outside its matrix (an input with fewer atom types).
     double pairProperty(const std::string& name, int typeI, int typeJ, double fallback) const;
+    // The force (N) of each `fix wall/gran ... store_force yes` on this rank's particles at
+    // the last DEM step (contact and cohesion), by the fix's ID, in the input's order; walls
+    // without store_force are left out.
+    struct WallForce
+    {
+        std::string wall;
+        double force[3];
+    };
+    std::vector<WallForce> wallForces() const;
     // Drag impulse (N s) fix cfd/drag/implicit gave particle i since the last reset.
     const double* fluidImpulse(int i) const;
     void resetFluidImpulse();

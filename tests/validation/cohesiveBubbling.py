@@ -1,0 +1,109 @@
+"""V8, second part (SPEC section 7; issue 8 item 4): a cohesive bed of the paper's settled
+height bubbles and circulates after the start-up. Against a run of cases/bubblingBed, over
+t >= --from:
+  - bubbles (A3, the analyses' detection, threshold 0.9): the share of the gas snapshots
+    with at least one bubble in the bed is at least --min-bubbly;
+  - circulation: the beads in the bed (below the height that holds 95 % of them, each
+    snapshot) rise in the centre (the middle half of the width) and fall at the walls (the
+    outer quarters): the time means of their vertical velocities, each with its 95 % CI
+    from --blocks block means (snapshots close in time are not independent), are above and
+    below 0;
+  - the mean pressure drop is the (particle + gas) weight per area within --tolerance;
+    the beads' weight budget (cfddem.weight_budget: what the walls carry, the momentum
+    rate) is printed beside it, to say why where it is not.
+    cohesiveBubbling.py <case> [--from 0.3] [--tolerance 0.05] [--min-bubbly 0.5]
+                               [--blocks 10] [--tag _name]
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+sys.path.insert(0, os.path.join(here, "..", "..", "postprocessing"))
+import bed  # noqa: E402
+import validation  # noqa: E402
+from cfddem.bubbles import detect_frames  # noqa: E402
+from cfddem.run import load_run  # noqa: E402
+from cfddem.weight_budget import weight_budget  # noqa: E402
+
+BED_SHARE = 0.95   # of the beads, below the bed's height in a snapshot
+T_95 = {5: 2.776, 6: 2.571, 7: 2.447, 8: 2.365, 9: 2.306, 10: 2.262, 11: 2.228, 12: 2.201,
+        15: 2.145, 20: 2.093}   # Student's t, two-sided 95 %, by the number of blocks
+
+
+def block_mean(values, blocks):
+    """(mean, half-width of its 95 % CI) of a time series from the means of `blocks` blocks."""
+    means = np.array([np.mean(b) for b in np.array_split(np.asarray(values, float), blocks)])
+    t = T_95.get(blocks, 1.96)
+    return float(means.mean()), float(t * means.std(ddof=1) / np.sqrt(blocks))
+
+
+def vertical_velocity_by_zone(run, t_from):
+    """Per particle snapshot after t_from: the beads' mean vertical velocity in the centre
+    and at the walls (two lists), the beads in the bed only."""
+    width = float(run.parameters["domainMax"][0]) - float(run.parameters["domainMin"][0])
+    centre, walls = [], []
+    for k, time in enumerate(run.snapshot_time):
+        if time < t_from or not run.has_particles(k):
+            continue
+        p = run.particles(k)
+        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
+        middle = np.abs(p.position[:, 0] - 0.5 * width) < 0.25 * width
+        uz = p.velocity[:, 2]
+        centre.append(float(np.mean(uz[in_bed & middle])))
+        walls.append(float(np.mean(uz[in_bed & ~middle])))
+    return centre, walls
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--from", dest="t_from", type=float, default=0.3)
+    ap.add_argument("--tolerance", type=float, default=0.05)
+    ap.add_argument("--min-bubbly", type=float, default=0.5)
+    ap.add_argument("--blocks", type=int, default=10)
+    ap.add_argument("--tag", default="")
+    args = ap.parse_args()
+    run = load_run(args.case)
+
+    frames = detect_frames(run, start_time=args.t_from)
+    if not frames:
+        validation.fail(f"{args.case}: no gas snapshot after t = {args.t_from} s")
+    bubbly = np.mean([len(f.bubbles) > 0 for f in frames])
+    per_frame = np.mean([len(f.bubbles) for f in frames])
+
+    centre, walls = vertical_velocity_by_zone(run, args.t_from)
+    if len(centre) < 2 * args.blocks:
+        validation.fail(f"{args.case}: {len(centre)} particle snapshots after t = {args.t_from} s;"
+                        f" at least {2 * args.blocks} are needed for {args.blocks} blocks")
+    up, up_ci = block_mean(centre, args.blocks)
+    down, down_ci = block_mean(walls, args.blocks)
+
+    drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
+    budget = weight_budget(run, args.t_from)
+    if budget:
+        print(f"# V8{args.tag} weight budget: pressure drop {budget['pressure_drop_over_weight']:.3f} W;"
+              f" the walls carry {budget['walls_carry_total']:+.3f} W ("
+              + ", ".join(f"{w} {v:+.3f}" for w, v in budget["walls_carry"].items())
+              + f"); momentum rate {budget['momentum_rate_over_weight']:+.3f} W, gas "
+              f"{budget['gas_weight_over_weight']:.3f} W, residual {budget['balance_residual']:+.4f} W")
+    print(f"# V8{args.tag} after {args.t_from} s: {len(frames)} gas snapshots, {bubbly:.2f} of them "
+          f"with bubbles ({per_frame:.2f} a snapshot); beads' vertical velocity: centre "
+          f"{up:+.4f} +- {up_ci:.4f} m/s, walls {down:+.4f} +- {down_ci:.4f} m/s "
+          f"({len(centre)} snapshots); pressure drop {drop:.1f} Pa = {drop / weight:.3f} W "
+          f"({weight:.1f} Pa)")
+    validation.report(f"V8_bubbles{args.tag}", bubbly, args.min_bubbly, 0.0,
+                      rel_error=max(0.0, 1.0 - bubbly / args.min_bubbly))
+    validation.report(f"V8_rise_in_centre{args.tag}", up - up_ci, 0.0, 0.0,
+                      rel_error=0.0 if up - up_ci > 0 else 1.0)
+    validation.report(f"V8_fall_at_walls{args.tag}", down + down_ci, 0.0, 0.0,
+                      rel_error=0.0 if down + down_ci < 0 else 1.0)
+    validation.report(f"V8_pressure_drop_is_weight{args.tag}", drop, weight, args.tolerance)
+    sys.exit(validation.exit_status())
+
+
+if __name__ == "__main__":
+    main()
