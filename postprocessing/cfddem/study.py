@@ -29,7 +29,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .analyse import analyse_to_folder, write_json  # noqa: E402
-from .run import AnalysisInputError, RUN_FILE_IN_CASE  # noqa: E402
+from .run import AnalysisInputError, RUN_FILE_IN_CASE, load_run  # noqa: E402
+from .trends import markdown_trends, run_trends  # noqa: E402
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
@@ -240,6 +241,11 @@ def main(argv=None):
     parser.add_argument("--out", help="output folder (default the study folder)")
     parser.add_argument("--table", action="store_true",
                         help="also print the table of runs in Markdown (for a README)")
+    parser.add_argument("--trends", action="store_true",
+                        help="also the paper's trend quantities with their 95 %% CIs (SPEC section 6) "
+                             "at --U from each run's HDF5 file: trends.json and a Markdown table")
+    parser.add_argument("--from", dest="t_from", type=float, default=0.5,
+                        help="start of the trends' time series (s, default 0.5: after the start-up)")
     args = parser.parse_args(argv)
     runs = collect_runs(args.study)
     if args.U is not None and not at_velocity(runs, args.U):
@@ -269,4 +275,19 @@ def main(argv=None):
         print(f"  {os.path.basename(p)}" + ("" if u is None else f" (U_g = {u} m/s)"))
     if args.table:
         print(markdown_table(table))
+    if args.trends:
+        velocity = pick_velocity(runs, 0.9 if args.U is None else args.U)
+        rows = [(name, run_trends(load_run(summary["run"]["source"]), summary, args.t_from))
+                for name, summary in runs
+                if abs(summary["run"]["superficial_velocity"] - velocity) < 1e-6]
+        write_json({"format": "cfdDem-trends-1", "superficial_velocity": velocity,
+                    "runs": {name: r for name, r in rows},
+                    "units": {"emulsion_voidage": "- [mean, 95 % CI half-width]",
+                              "mean_particle_speed": "m/s [mean, CI]",
+                              "centre_vertical_velocity": "m/s [mean, CI]",
+                              "wall_vertical_velocity": "m/s [mean, CI]",
+                              "event_ratio": "- [ratio, low, high]"}},
+                   os.path.join(out_dir, "trends.json"))
+        print(f"trends at U_g = {velocity} m/s from t = {args.t_from} s (trends.json):")
+        print(markdown_trends(rows))
     return 0

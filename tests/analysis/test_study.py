@@ -94,6 +94,17 @@ class StudyPlots(unittest.TestCase):
         with open(path) as f:
             self.assertAlmostEqual(json.load(f)["run"]["bed_weight_per_area"], WEIGHT, delta=1e-9 * WEIGHT)
 
+    def test_trends_table_and_json(self):
+        out = os.path.join(self.tmp.name, "trends")
+        result = study_cli(self.study, "--trends", "--from", "0", "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        rows = [line for line in result.stdout.splitlines() if line.startswith("| ") and "U09" in line]
+        self.assertEqual([r.split("|")[1].strip() for r in rows], ["SB20_U09", "CSB30_U09", "CSB45_U09"])
+        with open(os.path.join(out, "trends.json")) as f:
+            trends = json.load(f)
+        self.assertEqual(trends["superficial_velocity"], 0.9)
+        self.assertAlmostEqual(trends["runs"]["SB20_U09"]["emulsion_voidage"][0], synthetic.EMULSION, places=6)
+
     def test_unreadable_analysis_is_analysed_again(self):
         path = os.path.join(self.study, "SB20_U09", "postProcessing", "analysis", "analysis.json")
         with open(path, "w") as f:

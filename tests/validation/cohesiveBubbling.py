@@ -27,36 +27,8 @@ import bed  # noqa: E402
 import validation  # noqa: E402
 from cfddem.bubbles import detect_frames  # noqa: E402
 from cfddem.run import load_run  # noqa: E402
+from cfddem.trends import block_mean, particle_series  # noqa: E402
 from cfddem.weight_budget import weight_budget  # noqa: E402
-
-BED_SHARE = 0.95   # of the beads, below the bed's height in a snapshot
-T_95 = {5: 2.776, 6: 2.571, 7: 2.447, 8: 2.365, 9: 2.306, 10: 2.262, 11: 2.228, 12: 2.201,
-        15: 2.145, 20: 2.093}   # Student's t, two-sided 95 %, by the number of blocks
-
-
-def block_mean(values, blocks):
-    """(mean, half-width of its 95 % CI) of a time series from the means of `blocks` blocks."""
-    means = np.array([np.mean(b) for b in np.array_split(np.asarray(values, float), blocks)])
-    t = T_95.get(blocks, 1.96)
-    return float(means.mean()), float(t * means.std(ddof=1) / np.sqrt(blocks))
-
-
-def vertical_velocity_by_zone(run, t_from):
-    """Per particle snapshot after t_from: the beads' mean vertical velocity in the centre
-    and at the walls (two lists), the beads in the bed only."""
-    width = float(run.parameters["domainMax"][0]) - float(run.parameters["domainMin"][0])
-    centre, walls = [], []
-    for k, time in enumerate(run.snapshot_time):
-        if time < t_from or not run.has_particles(k):
-            continue
-        p = run.particles(k)
-        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
-        middle = np.abs(p.position[:, 0] - 0.5 * width) < 0.25 * width
-        uz = p.velocity[:, 2]
-        centre.append(float(np.mean(uz[in_bed & middle])))
-        walls.append(float(np.mean(uz[in_bed & ~middle])))
-    return centre, walls
-
 
 def main():
     ap = argparse.ArgumentParser()
@@ -75,12 +47,11 @@ def main():
     bubbly = np.mean([len(f.bubbles) > 0 for f in frames])
     per_frame = np.mean([len(f.bubbles) for f in frames])
 
-    centre, walls = vertical_velocity_by_zone(run, args.t_from)
+    _, centre, walls = particle_series(run, args.t_from)
     if len(centre) < 2 * args.blocks:
         validation.fail(f"{args.case}: {len(centre)} particle snapshots after t = {args.t_from} s;"
                         f" at least {2 * args.blocks} are needed for {args.blocks} blocks")
-    up, up_ci = block_mean(centre, args.blocks)
-    down, down_ci = block_mean(walls, args.blocks)
+    (up, up_ci), (down, down_ci) = block_mean(centre, args.blocks), block_mean(walls, args.blocks)
 
     drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(run, args.t_from)

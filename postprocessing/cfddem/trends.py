@@ -1,0 +1,132 @@
+"""The quantities of the paper's trends (SPEC section 6, "Trends the paper reports"), each
+with its 95 % confidence interval, for one run after its start-up: what a study needs to say
+whether a trend holds.
+
+Time series (one value a snapshot) are not independent from snapshot to snapshot; their
+CIs come from the means of `blocks` consecutive blocks (Student's t over the blocks). The
+event ratio's CI treats the coalescence and break-up counts as Poisson (the normal
+approximation of the log of a ratio of rates).
+"""
+import numpy as np
+from scipy import stats
+
+from .bubbles import BUBBLE_VOIDAGE
+from .statistics import CONFIDENCE
+
+EMULSION_VOIDAGE_BELOW = 0.8   # a cell denser than this is emulsion (bubbles: above 0.9)
+BED_SHARE = 0.95               # of the beads, below the bed's height in a snapshot
+BLOCKS = 10
+
+
+def block_mean(values, blocks=BLOCKS, confidence=CONFIDENCE):
+    """(mean, half-width of its CI) of a time series from the means of `blocks` blocks;
+    (mean, None) where there are fewer values than 2 blocks."""
+    values = np.asarray(values, float)
+    if len(values) == 0:
+        return None, None
+    if len(values) < 2 * blocks:
+        return float(values.mean()), None
+    means = np.array([b.mean() for b in np.array_split(values, blocks)])
+    t = stats.t.ppf(0.5 + confidence / 2.0, blocks - 1)
+    return float(values.mean()), float(t * means.std(ddof=1) / np.sqrt(blocks))
+
+
+def ratio_interval(coalescences, breakups, confidence=CONFIDENCE):
+    """(ratio, low, high) of two Poisson counts; None for the bounds where either is 0."""
+    if breakups == 0:
+        return None, None, None
+    ratio = coalescences / breakups
+    if coalescences == 0:
+        return ratio, None, None
+    z = stats.norm.ppf(0.5 + confidence / 2.0)
+    spread = z * np.sqrt(1.0 / coalescences + 1.0 / breakups)
+    return ratio, ratio * np.exp(-spread), ratio * np.exp(spread)
+
+
+def emulsion_voidage_series(run, start_time):
+    """Per gas snapshot from start_time: the mean voidage of the cells above the plate that
+    are emulsion (voidage below EMULSION_VOIDAGE_BELOW)."""
+    above = run.grid.z >= 0.0
+    series = []
+    for k, time in enumerate(run.snapshot_time):
+        if time < start_time:
+            continue
+        eps = np.asarray(run.voidage[k])[above]
+        dense = eps[np.isfinite(eps) & (eps < EMULSION_VOIDAGE_BELOW)]
+        if dense.size:
+            series.append(float(dense.mean()))
+    return series
+
+
+def particle_series(run, start_time):
+    """Per particle snapshot from start_time: (mean particle speed, mean vertical velocity
+    of the beads in the bed in the centre (the middle half of the width), the same at the
+    walls (the outer quarters)); the bed: the beads below the height of BED_SHARE of them."""
+    width = run.width
+    speed, centre, walls = [], [], []
+    for k, time in enumerate(run.snapshot_time):
+        if time < start_time or not run.has_particles(k):
+            continue
+        p = run.particles(k)
+        speed.append(float(np.mean(np.linalg.norm(p.velocity, axis=1))))
+        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
+        middle = np.abs(p.position[:, 0] - 0.5 * width) < 0.25 * width
+        uz = p.velocity[:, 2]
+        centre.append(float(np.mean(uz[in_bed & middle])))
+        walls.append(float(np.mean(uz[in_bed & ~middle])))
+    return speed, centre, walls
+
+
+def run_trends(run, summary, start_time, blocks=BLOCKS):
+    """The trend quantities of one run: a dict of (value, CI half-width) pairs, the event
+    ratio with its bounds, and the bands of A3 and A4 from its analysis summary."""
+    speed, centre, walls = particle_series(run, start_time)
+    events = summary["bubble_events"]
+    ratio, low, high = ratio_interval(events["coalescences"], events["breakups"])
+    return {"bond_number": summary["run"]["bond_number"],
+            "hamaker_constant": summary["run"]["hamaker_constant"],
+            "start_time": start_time,
+            "emulsion_voidage": block_mean(emulsion_voidage_series(run, start_time), blocks),
+            "mean_particle_speed": block_mean(speed, blocks),
+            "centre_vertical_velocity": block_mean(centre, blocks),
+            "wall_vertical_velocity": block_mean(walls, blocks),
+            "coalescences": events["coalescences"], "breakups": events["breakups"],
+            "event_ratio": (ratio, low, high),
+            "bubble_diameter": summary["bubble_diameter"]["bands"],
+            "bubble_rise_velocity": summary["bubble_rise_velocity"]["bands"],
+            "bubble_voidage": BUBBLE_VOIDAGE}
+
+
+def markdown_trends(rows):
+    """One line a run (by Bo): each trend's quantity with its 95 % CI."""
+    def pm(pair, spec):
+        value, ci = pair
+        if value is None:
+            return "-"
+        return format(value, spec) + ("" if ci is None else "±" + format(ci, spec.replace("+", "")))
+
+    def ratio(r):
+        value, low, high = r["event_ratio"]
+        if value is None:
+            return f"- ({r['coalescences']}/{r['breakups']})"
+        bounds = "" if low is None else f" [{low:.2f}, {high:.2f}]"
+        return f"{value:.2f}{bounds} ({r['coalescences']}/{r['breakups']})"
+
+    def bands(items, scale, spec):
+        return ", ".join("-" if b["mean"] is None else
+                         format(b["mean"] * scale, spec) + ("" if b["ci95"] is None else
+                                                            "±" + format(b["ci95"] * scale, spec))
+                         for b in items)
+
+    lines = ["| run | Bo | emulsion voidage | coal./break-up ratio [95 % CI] (counts) | "
+             "D per band (mm) | rise per band (m/s) | mean speed (m/s) | "
+             "u_z centre / walls (m/s) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, r in sorted(rows, key=lambda item: item[1]["bond_number"]):
+        lines.append(f"| {name} | {r['bond_number']:.0f} | {pm(r['emulsion_voidage'], '.3f')} | "
+                     f"{ratio(r)} | {bands(r['bubble_diameter'], 1e3, '.1f')} | "
+                     f"{bands(r['bubble_rise_velocity'], 1.0, '.2f')} | "
+                     f"{pm(r['mean_particle_speed'], '.3f')} | "
+                     f"{pm(r['centre_vertical_velocity'], '+.3f')} / "
+                     f"{pm(r['wall_vertical_velocity'], '+.3f')} |")
+    return "\n".join(lines)

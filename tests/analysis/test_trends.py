@@ -1,0 +1,96 @@
+"""The trend quantities (cfddem.trends) with known answers: block means and their CI, the
+Poisson CI of the coalescence / break-up ratio, and on a synthetic run the emulsion voidage
+(0.4 exactly), the beads' vertical velocity in the centre and at the walls (their velocity
+is 0.2 cos(2 pi x / W) + 0.01 k, so -0.4/pi and +0.4/pi plus the mean of 0.01 k), and the
+Markdown table."""
+import os
+import tempfile
+import unittest
+
+import numpy as np
+from scipy import stats
+
+import synthetic
+from cfddem.run import load_run
+from cfddem.trends import block_mean, markdown_trends, ratio_interval, run_trends
+
+
+class BlockMean(unittest.TestCase):
+    def test_known_blocks(self):
+        # 10 blocks of 5 values each, the block means 0..9
+        values = np.repeat(np.arange(10.0), 5)
+        mean, ci = block_mean(values, blocks=10)
+        self.assertAlmostEqual(mean, 4.5)
+        expected = stats.t.ppf(0.975, 9) * np.std(np.arange(10.0), ddof=1) / np.sqrt(10)
+        self.assertAlmostEqual(ci, expected, places=12)
+
+    def test_too_short_for_blocks_has_no_interval(self):
+        self.assertEqual(block_mean([1.0, 2.0, 3.0], blocks=10), (2.0, None))
+        self.assertEqual(block_mean([], blocks=10), (None, None))
+
+
+class EventRatio(unittest.TestCase):
+    def test_poisson_bounds(self):
+        ratio, low, high = ratio_interval(40, 20)
+        spread = 1.959963984540054 * np.sqrt(1 / 40 + 1 / 20)
+        self.assertAlmostEqual(ratio, 2.0)
+        self.assertAlmostEqual(low, 2.0 * np.exp(-spread), places=9)
+        self.assertAlmostEqual(high, 2.0 * np.exp(spread), places=9)
+
+    def test_zero_counts(self):
+        self.assertEqual(ratio_interval(3, 0), (None, None, None))
+        self.assertEqual(ratio_interval(0, 4), (0.0, None, None))
+
+
+class RunTrends(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        path = synthetic.full_run().write(os.path.join(cls.tmp.name, "run", "postProcessing", "cfdDem.h5"))
+        summary = {"run": {"bond_number": 0.0, "hamaker_constant": 0.0},
+                   "bubble_events": {"coalescences": 6, "breakups": 3},
+                   "bubble_diameter": {"bands": [{"mean": 0.01, "ci95": 0.002}, {"mean": None, "ci95": None}]},
+                   "bubble_rise_velocity": {"bands": [{"mean": 0.3, "ci95": None}]}}
+        cls.loaded = load_run(path)
+        cls.trends = run_trends(cls.loaded, summary, 0.0)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_emulsion_voidage(self):
+        mean, ci = self.trends["emulsion_voidage"]
+        self.assertAlmostEqual(mean, synthetic.EMULSION, places=6)
+        self.assertAlmostEqual(ci, 0.0, places=6)
+
+    def test_rise_in_the_centre_and_fall_at_the_walls(self):
+        frames = len(self.loaded.snapshot_time)
+        drift = 0.01 * (frames - 1) / 2
+        centre, centre_ci = self.trends["centre_vertical_velocity"]
+        walls, walls_ci = self.trends["wall_vertical_velocity"]
+        # 400 beads a snapshot at random x: a few per cent of 0.2 m/s of sampling noise
+        self.assertAlmostEqual(centre, -0.4 / np.pi + drift, delta=0.015)
+        self.assertAlmostEqual(walls, 0.4 / np.pi + drift, delta=0.015)
+        self.assertGreater(centre_ci, 0.0)
+        self.assertGreater(walls_ci, 0.0)
+
+    def test_start_time_drops_the_early_snapshots(self):
+        summary = {"run": {"bond_number": 0.0, "hamaker_constant": 0.0},
+                   "bubble_events": {"coalescences": 0, "breakups": 0},
+                   "bubble_diameter": {"bands": []}, "bubble_rise_velocity": {"bands": []}}
+        late = run_trends(self.loaded, summary, 0.2)
+        frames = [t for t in self.loaded.snapshot_time if t >= 0.2]
+        drift = 0.01 * np.mean([round(t / 0.01) for t in frames])
+        self.assertAlmostEqual(late["centre_vertical_velocity"][0], -0.4 / np.pi + drift, delta=0.02)
+
+    def test_markdown(self):
+        table = markdown_trends([("SB20", self.trends)])
+        row = table.splitlines()[2]
+        self.assertIn("| SB20 | 0 | 0.400±0.000 |", row)
+        self.assertIn("2.00 [", row)
+        self.assertIn("(6/3)", row)
+        self.assertIn("10.0±2.0, -", row)
+
+
+if __name__ == "__main__":
+    unittest.main()
