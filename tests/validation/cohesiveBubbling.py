@@ -30,6 +30,7 @@ from cfddem.run import load_run  # noqa: E402
 from cfddem.trends import block_mean, particle_series  # noqa: E402
 from cfddem.weight_budget import weight_budget  # noqa: E402
 
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")

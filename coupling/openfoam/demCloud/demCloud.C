@@ -878,6 +878,7 @@ Foam::scalar Foam::demCoupling::demCloud::momentumImbalance() const
 void Foam::demCoupling::demCloud::writeLog() const
 {
     const scalar gasVolume = gSum(voidfraction_.primitiveField()*mesh_.V().field());
+    writeWallForces();  // a gather: every rank, before the master alone writes
     if (!log_.valid()) return;
     OFstream& os = log_.ref();
     os  << mesh_.time().timeName() << ' ' << nParticles_ << ' ' << particleMass_
@@ -888,7 +889,6 @@ void Foam::demCoupling::demCloud::writeLog() const
     }
     os << ' ' << momentumImbalance() << nl;
     os.flush();
-    writeWallForces();
 }
 
 void Foam::demCoupling::demCloud::writeWallForces() const
