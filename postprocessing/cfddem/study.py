@@ -30,7 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from .analyse import analyse_to_folder, write_json  # noqa: E402
 from .run import AnalysisInputError, RUN_FILE_IN_CASE, load_run  # noqa: E402
-from .trends import markdown_trends, run_trends  # noqa: E402
+from .trends import format_bands, markdown_trends, ratio_interval, run_trends  # noqa: E402
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
@@ -128,10 +128,6 @@ def markdown_table(table):
     def value(x, scale=1.0, spec=".3g"):
         return "-" if x is None else format(x * scale, spec)
 
-    def bands(items, scale, spec):
-        return ", ".join(f"{value(b['mean'], scale, spec)}±{value(b['ci95'], scale, spec)}"
-                         for b in items) or "-"
-
     lines = ["| run | Bo | U_g (m/s) | pressure drop / W | walls carry / W | mean speed (m/s) | "
              "emulsion peak | D per band (mm, 95 % CI) | rise per band (m/s) | coal. / break-ups |",
              "|---|---|---|---|---|---|---|---|---|---|"]
@@ -142,8 +138,8 @@ def markdown_table(table):
             f"{value(row['walls_carry'], spec='.3f')} | "
             f"{value(row['mean_particle_speed'], spec='.3f')} | "
             f"{value(row['emulsion_voidage'], spec='.2f')} | "
-            f"{bands(row['bubble_diameter'], 1e3, '.1f')} | "
-            f"{bands(row['bubble_rise_velocity'], 1.0, '.2f')} | "
+            f"{format_bands(row['bubble_diameter'], 1e3, '.1f')} | "
+            f"{format_bands(row['bubble_rise_velocity'], 1.0, '.2f')} | "
             f"{row['coalescences']} / {row['breakups']} |")
     return "\n".join(lines)
 
@@ -194,13 +190,19 @@ def study_plots(runs, out_dir, velocity=None):
 
     u = choice["figure6"]
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    points = [(s["run"]["bond_number"], s["bubble_events"]["frequency_ratio"]) for s in at_velocity(runs, u)
-              if s["bubble_events"]["frequency_ratio"] is not None]
+    points = []
+    for s in at_velocity(runs, u):
+        ratio, low, high = ratio_interval(s["bubble_events"]["coalescences"], s["bubble_events"]["breakups"])
+        if ratio is not None:
+            below = 0.0 if low is None else ratio - low
+            above = 0.0 if high is None else high - ratio
+            points.append((s["run"]["bond_number"], ratio, below, above))
     if points:
-        ax.plot(*zip(*points), "o-")
+        bo, ratio, below, above = zip(*points)
+        ax.errorbar(bo, ratio, yerr=[below, above], fmt="o-", capsize=4)
     ax.set_xlabel("Bond number Bo [-]")
     ax.set_ylabel("coalescence / break-up frequency [-]")
-    ax.set_title(f"Figure 6: frequency ratio, U_g = {u} m/s", fontsize=9)
+    ax.set_title(f"Figure 6: frequency ratio (95 % CI, Poisson), U_g = {u} m/s", fontsize=9)
     made["figure6"] = (u, _save(fig, os.path.join(out_dir, "figure6_frequency_ratio.png")))
 
     u = choice["figure8"]

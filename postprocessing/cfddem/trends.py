@@ -97,6 +97,14 @@ def run_trends(run, summary, start_time, blocks=BLOCKS):
             "bubble_voidage": BUBBLE_VOIDAGE}
 
 
+def format_bands(items, scale, spec):
+    """Bands of A3/A4 as "mean±ci, ..." (x scale); "-" for a band without bubbles."""
+    return ", ".join("-" if b["mean"] is None else
+                     format(b["mean"] * scale, spec) + ("" if b["ci95"] is None else
+                                                        "±" + format(b["ci95"] * scale, spec))
+                     for b in items) or "-"
+
+
 def markdown_trends(rows):
     """One line a run (by Bo): each trend's quantity with its 95 % CI."""
     def pm(pair, spec):
@@ -112,20 +120,14 @@ def markdown_trends(rows):
         bounds = "" if low is None else f" [{low:.2f}, {high:.2f}]"
         return f"{value:.2f}{bounds} ({r['coalescences']}/{r['breakups']})"
 
-    def bands(items, scale, spec):
-        return ", ".join("-" if b["mean"] is None else
-                         format(b["mean"] * scale, spec) + ("" if b["ci95"] is None else
-                                                            "±" + format(b["ci95"] * scale, spec))
-                         for b in items)
-
     lines = ["| run | Bo | emulsion voidage | coal./break-up ratio [95 % CI] (counts) | "
              "D per band (mm) | rise per band (m/s) | mean speed (m/s) | "
              "u_z centre / walls (m/s) |",
              "|---|---|---|---|---|---|---|---|"]
     for name, r in sorted(rows, key=lambda item: item[1]["bond_number"]):
         lines.append(f"| {name} | {r['bond_number']:.0f} | {pm(r['emulsion_voidage'], '.3f')} | "
-                     f"{ratio(r)} | {bands(r['bubble_diameter'], 1e3, '.1f')} | "
-                     f"{bands(r['bubble_rise_velocity'], 1.0, '.2f')} | "
+                     f"{ratio(r)} | {format_bands(r['bubble_diameter'], 1e3, '.1f')} | "
+                     f"{format_bands(r['bubble_rise_velocity'], 1.0, '.2f')} | "
                      f"{pm(r['mean_particle_speed'], '.3f')} | "
                      f"{pm(r['centre_vertical_velocity'], '+.3f')} / "
                      f"{pm(r['wall_vertical_velocity'], '+.3f')} |")
