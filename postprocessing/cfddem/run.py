@@ -180,16 +180,24 @@ class Run:
         return _float_or_none(self.parameters.get("superficialVelocity"))
 
     @property
+    def cross_section(self):
+        """The domain's x-y extent (m^2), the slot's cross-section; None where not recorded."""
+        p = self.parameters
+        if "domainMin" not in p or "domainMax" not in p:
+            return None
+        low, high = np.asarray(p["domainMin"], float), np.asarray(p["domainMax"], float)
+        return float((high[0] - low[0]) * (high[1] - low[1]))
+
+    @property
     def bed_weight_per_area(self):
         """The beads' weight over the slot's cross-section (Pa): nParticles beads of the run's
         diameter and density over the domain's x-y extent; None where one is missing."""
         p = self.parameters
         n, d, rho = (_float_or_none(p.get(k)) for k in ("nParticles", "particleDiameter",
                                                          "particleDensity"))
-        if n is None or d is None or rho is None or "domainMin" not in p or "domainMax" not in p:
+        area = self.cross_section
+        if n is None or d is None or rho is None or area is None:
             return None
-        low, high = np.asarray(p["domainMin"], float), np.asarray(p["domainMax"], float)
-        area = (high[0] - low[0]) * (high[1] - low[1])
         return float(n * particle_weight(d, rho) / area)
 
     @property

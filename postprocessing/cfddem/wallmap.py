@@ -77,7 +77,7 @@ def summarise(case, t_from, friction):
     first = run.particles(snapshots[0])
     domain_min = np.asarray(run.parameters["domainMin"], float)
     domain_max = np.asarray(run.parameters["domainMax"], float)
-    area = (domain_max[0] - domain_min[0]) * (domain_max[1] - domain_min[1])
+    area = run.cross_section
     weight_per_area = float(np.sum(particle_weight(2 * first.radius, density))) / area
     late = run.series_time >= t_from
     if not np.any(late):

@@ -75,7 +75,7 @@ def weight_budget(run, start_time=0.0):
         return None
     low = np.asarray(run.parameters["domainMin"], float)
     high = np.asarray(run.parameters["domainMax"], float)
-    area = (high[0] - low[0]) * (high[1] - low[1])
+    area = run.cross_section
     weight = per_area * area
     density = float(run.parameters["particleDensity"])
 
