@@ -16,7 +16,7 @@ from .frequency import dominant_frequency
 from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
 from .voidage_pdf import analyse_voidage_pdf
-from .weight_budget import weight_budget
+from .weight_budget import format_budget, weight_budget
 
 FORMAT = "cfdDem-analysis-1"
 UNITS = {
@@ -172,10 +172,7 @@ def human_summary(summary):
     lines.append(f"A6 pressure-drop dominant frequency {fmt(summary['pressure_drop']['dominant_frequency'])} Hz")
     budget = summary.get("weight_budget")
     if budget:
-        lines.append(f"weight: the pressure drop carries {budget['pressure_drop_over_weight']:.3f} W, "
-                     f"the walls {budget['walls_carry_total']:.3f} W; momentum rate "
-                     f"{budget['momentum_rate_over_weight']:+.3f} W, gas {budget['gas_weight_over_weight']:.3f} W, "
-                     f"residual {budget['balance_residual']:+.4f} W")
+        lines.append(f"weight budget {format_budget(budget)}")
     return "\n".join(lines)
 
 

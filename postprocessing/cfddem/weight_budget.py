@@ -105,3 +105,16 @@ def weight_budget(run, start_time=0.0):
             "momentum_rate_over_weight": momentum_rate / weight,
             "gas_weight_over_weight": gas_weight / weight,
             "balance_residual": pressure - expected}
+
+
+def format_budget(budget, digits=3):
+    """One line of the balance above, as shares of the beads' weight W:
+    'over t0-t1 s: pressure drop p = 1 - walls w (each wall) + momentum rate m + gas g +
+    residual r'."""
+    walls = ", ".join(f"{w} {v:+.{digits}f}" for w, v in budget["walls_carry"].items())
+    return (f"over {budget['window_start']:.3g}-{budget['window_end']:.3g} s: pressure drop "
+            f"{budget['pressure_drop_over_weight']:.{digits}f} W = 1 - walls "
+            f"{budget['walls_carry_total']:+.{digits}f} ({walls}) + momentum rate "
+            f"{budget['momentum_rate_over_weight']:+.{digits}f} + gas "
+            f"{budget['gas_weight_over_weight']:.{digits}f} + residual "
+            f"{budget['balance_residual']:+.{digits + 1}f}")

@@ -125,7 +125,7 @@ class WeightBudget(unittest.TestCase):
         with open(os.path.join(out, "analysis.json")) as f:
             budget = json.load(f)["weight_budget"]
         self.assertAlmostEqual(budget["walls_carry"]["floor"], 0.3, delta=1e-9)
-        self.assertIn("the walls 0.350 W", result.stdout)
+        self.assertIn("walls +0.350 (floor +0.300", result.stdout)
 
 
 if __name__ == "__main__":

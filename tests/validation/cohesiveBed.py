@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(here, "..", "..", "postprocessing"))
 import bed  # noqa: E402
 import validation  # noqa: E402
 from cfddem.run import load_run  # noqa: E402
-from cfddem.weight_budget import weight_budget  # noqa: E402
+from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
 
 
 def mean_speed(case, t_from):
@@ -55,12 +55,7 @@ def main():
     budget = weight_budget(load_run(args.case), args.t_from)
     if budget is None:
         validation.fail(f"{args.case}: no wall forces (postProcessing/demWallForces) for the weight budget")
-    print(f"# V8{args.tag} weight budget over {budget['window_start']:.3g}-{budget['window_end']:.3g} s, "
-          f"of the beads' weight: pressure drop {budget['pressure_drop_over_weight']:.4f} = 1 - walls "
-          f"{budget['walls_carry_total']:+.4f} ("
-          + ", ".join(f"{w} {v:+.4f}" for w, v in budget["walls_carry"].items())
-          + f") + momentum rate {budget['momentum_rate_over_weight']:+.4f} + gas "
-          f"{budget['gas_weight_over_weight']:.4f} + residual {budget['balance_residual']:+.4f}")
+    print(f"# V8{args.tag} weight budget {format_budget(budget, digits=4)}")
     speed = mean_speed(args.case, args.t_from)
     print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
           f"{drop / weight:.3f} times the weight per area ({weight:.1f} Pa); mean particle speed "

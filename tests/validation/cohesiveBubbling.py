@@ -10,9 +10,12 @@ t >= --from:
     below 0;
   - the mean pressure drop is the (particle + gas) weight per area within --tolerance;
     the beads' weight budget (cfddem.weight_budget: what the walls carry, the momentum
-    rate) is printed beside it, to say why where it is not.
+    rate) is printed beside it, to say why where it is not;
+  - with --settled-height: the bed's settled height at t = 0 (cfddem.bed_height: its solid
+    volume over the slot's cross-section and its core's solids fraction) is that height
+    within --tolerance (the paper's bed: 0.085 m).
     cohesiveBubbling.py <case> [--from 0.3] [--tolerance 0.05] [--min-bubbly 0.5]
-                               [--blocks 10] [--tag _name]
+                               [--blocks 10] [--settled-height <m>] [--tag _name]
 """
 import argparse
 import os
@@ -25,10 +28,11 @@ sys.path.insert(0, here)
 sys.path.insert(0, os.path.join(here, "..", "..", "postprocessing"))
 import bed  # noqa: E402
 import validation  # noqa: E402
+from cfddem.bed_height import settled_height  # noqa: E402
 from cfddem.bubbles import detect_frames  # noqa: E402
 from cfddem.run import load_run  # noqa: E402
 from cfddem.trends import block_mean, particle_series  # noqa: E402
-from cfddem.weight_budget import weight_budget  # noqa: E402
+from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
 
 
 def main():
@@ -38,9 +42,19 @@ def main():
     ap.add_argument("--tolerance", type=float, default=0.05)
     ap.add_argument("--min-bubbly", type=float, default=0.5)
     ap.add_argument("--blocks", type=int, default=10)
+    ap.add_argument("--settled-height", type=float, default=None)
     ap.add_argument("--tag", default="")
     args = ap.parse_args()
     run = load_run(args.case)
+    if args.settled_height is not None:
+        if not run.has_particles(0) or run.cross_section is None:
+            validation.fail(f"{args.case}: no particle snapshot at t = 0 or no domain extent")
+        settled = run.particles(0)
+        height = settled_height(settled.position[:, 2], settled.radius, run.cross_section)
+        print(f"# V8{args.tag} settled height {1e3 * height:.1f} mm (top bead "
+              f"{1e3 * (settled.position[:, 2] + settled.radius).max():.1f} mm), "
+              f"{len(settled.radius)} beads")
+        validation.report(f"V8_settled_height{args.tag}", height, args.settled_height, args.tolerance)
 
     frames = detect_frames(run, start_time=args.t_from)
     if not frames:
@@ -57,11 +71,7 @@ def main():
     drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(run, args.t_from)
     if budget:
-        print(f"# V8{args.tag} weight budget: pressure drop {budget['pressure_drop_over_weight']:.3f} W;"
-              f" the walls carry {budget['walls_carry_total']:+.3f} W ("
-              + ", ".join(f"{w} {v:+.3f}" for w, v in budget["walls_carry"].items())
-              + f"); momentum rate {budget['momentum_rate_over_weight']:+.3f} W, gas "
-              f"{budget['gas_weight_over_weight']:.3f} W, residual {budget['balance_residual']:+.4f} W")
+        print(f"# V8{args.tag} weight budget {format_budget(budget)}")
     print(f"# V8{args.tag} after {args.t_from} s: {len(frames)} gas snapshots, {bubbly:.2f} of them "
           f"with bubbles ({per_frame:.2f} a snapshot); beads' vertical velocity: centre "
           f"{up:+.4f} +- {up_ci:.4f} m/s, walls {down:+.4f} +- {down_ci:.4f} m/s "
