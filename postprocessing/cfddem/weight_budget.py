@@ -12,6 +12,7 @@ their vertical momentum. Divided by W:  dp A/W = 1 - walls + momentum rate + gas
 a rising bed down). A bubbling bed's dp falls short of W by what its walls carry.
 """
 import glob
+import io
 import os
 
 import numpy as np
@@ -29,7 +30,8 @@ def case_folder(run_path):
 
 def read_wall_forces(case):
     """(time, wall names, force (rows, walls, 3) in N) of a case's wallForces.dat files, one
-    per start time: a run that went on from a checkpoint replaces the rows after it. None
+    per start time: a run that went on from a checkpoint replaces the rows after it; a last
+    row cut off while it was written is left out. None
     where the case has none (walls without store_force, or a run of before)."""
     files = glob.glob(os.path.join(case, WALL_FORCES_IN_CASE, "*", "wallForces.dat"))
     if not files:
@@ -37,13 +39,17 @@ def read_wall_forces(case):
     parts, names = [], None
     for path in sorted(files, key=lambda p: float(os.path.basename(os.path.dirname(p)))):
         with open(path) as f:
-            header = f.readline().split()
+            text = f.read()
+        header = text.split("\n", 1)[0].split()
         walls = [w[:-len("(x")] for w in header[1:] if w.endswith("(x")]
         if not walls or (names is not None and walls != names):
             raise AnalysisInputError(path, f"walls {walls}, not those of the other files {names}")
         names = walls
+        if not text.endswith("\n"):
+            # a run cut off (or still running) leaves its last row unfinished
+            text = text[:text.rfind("\n") + 1]
         try:
-            rows = np.loadtxt(path, comments="#", ndmin=2)
+            rows = np.loadtxt(io.StringIO(text), comments="#", ndmin=2)
         except ValueError as error:
             raise AnalysisInputError(path, f"not a table of numbers: {error}")
         if rows.size == 0:

@@ -2,7 +2,7 @@
 upwards at a known rate, whose walls carry known shares of their weight and whose pressure
 drop is the balance's: the shares, the momentum rate and a zero residual come back; a run
 that went on from a checkpoint replaces the rows after it; a case without wall forces has
-no budget; a malformed file is named."""
+no budget; a last row cut off while written is left out; a malformed file is named."""
 import json
 import os
 import subprocess
@@ -108,6 +108,16 @@ class WeightBudget(unittest.TestCase):
         os.makedirs(other)
         case, _ = make_case(other, walls=False)
         self.assertIsNone(weight_budget(load_run(case)))
+
+    def test_a_row_cut_off_while_written_is_left_out(self):
+        # a run killed (or still running) stops its file inside a row, without its newline
+        path = os.path.join(self.case, "postProcessing", "demWallForces", "0", "wallForces.dat")
+        with open(path, "a") as f:
+            f.write("0.2 1e-06 -1e-06 0.0")
+        time, _, force = read_wall_forces(self.case)
+        self.assertEqual(len(time), 2000)
+        self.assertAlmostEqual(time[-1], 0.1, delta=1e-12)
+        self.assertAlmostEqual(force[-1, 0, 2] / bead_weight(), CARRIED["floor"], delta=1e-9)
 
     def test_malformed_file_is_named(self):
         path = os.path.join(self.case, "postProcessing", "demWallForces", "0", "wallForces.dat")
