@@ -1,7 +1,9 @@
 """cfdDemTimeline: how runs evolve in time, side by side (for instance one bed started packed
 and started fluidized, issue 8 item 4): the pressure drop over the beads' weight per area
-(means over --window s), the beads' mean height above the distributor and their mean speed
-at each particle snapshot; per run, the gas voidage averaged across the width against
+(means over --window s), the beads' mean height above the distributor with the heights below
+which 5 % and 95 % of them lie (a bed lifted as a plug leaves the distributor: its 5 % height
+rises with the rest; a bubbling bed's stays near the distributor), and their mean speed at
+each particle snapshot; per run, the gas voidage averaged across the width against
 height and time (a slug is a dark block that rises and falls, bubbles are light streaks
 that climb) and gas-voidage snapshots at --at times, up to --zmax.
 
@@ -41,16 +43,20 @@ def run_timeline(run, window):
         raise AnalysisInputError(run.path, "no bead count, diameter, density or domain extent in "
                                            "/parameters: the weight per area is unknown")
     t, dp = window_means(run.series_time, run.pressure_drop / weight, window)
-    times, heights, speeds = [], [], []
+    times, heights, bottoms, tops, speeds = [], [], [], [], []
     for k in range(len(run.snapshot_time)):
         if run.has_particles(k):
             p = run.particles(k)
+            z = p.position[:, 2]
             times.append(p.time)
-            heights.append(float(np.mean(p.position[:, 2])))
+            heights.append(float(np.mean(z)))
+            bottom, top = np.quantile(z, [0.05, 0.95])
+            bottoms.append(float(bottom))
+            tops.append(float(top))
             speeds.append(float(np.mean(np.linalg.norm(p.velocity, axis=1))))
     return {"pressure_drop_time": t.tolist(), "pressure_drop_over_weight": dp.tolist(),
-            "particle_time": times, "mean_height": heights, "mean_speed": speeds,
-            "weight_per_area": weight}
+            "particle_time": times, "mean_height": heights, "height_5": bottoms, "height_95": tops,
+            "mean_speed": speeds, "weight_per_area": weight}
 
 
 def nearest_snapshots(run, at):
@@ -72,11 +78,13 @@ def plot(runs, labels, series, at, z_max, path):
     ax_v = fig.add_subplot(grid[0, 2:])
     for label, s in zip(labels, series):
         ax_dp.plot(s["pressure_drop_time"], s["pressure_drop_over_weight"], label=label)
-        ax_z.plot(s["particle_time"], 1e3 * np.asarray(s["mean_height"]), label=label)
+        line, = ax_z.plot(s["particle_time"], 1e3 * np.asarray(s["mean_height"]), label=label)
+        ax_z.fill_between(s["particle_time"], 1e3 * np.asarray(s["height_5"]), 1e3 * np.asarray(s["height_95"]),
+                          color=line.get_color(), alpha=0.2, lw=0)
         ax_v.plot(s["particle_time"], s["mean_speed"], label=label)
     ax_dp.axhline(1.0, color="k", lw=0.8)
     ax_dp.set_ylabel("pressure drop / weight")
-    ax_z.set_ylabel("beads' mean height (mm)")
+    ax_z.set_ylabel("beads' height (mm): mean, 5-95 %")
     ax_v.set_ylabel("beads' mean speed (m/s)")
     for ax in (ax_dp, ax_z, ax_v):
         ax.set_xlabel("t (s)")

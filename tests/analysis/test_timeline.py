@@ -1,5 +1,6 @@
 """cfdDemTimeline on synthetic runs with known answers: the pressure drop over the weight per
-area in windows, the beads' mean height and speed per snapshot, the figure, and the errors."""
+area in windows, the beads' mean height, its 5 % and 95 % heights and their mean speed per
+snapshot, the figure, and the errors."""
 import json
 import os
 import subprocess
@@ -22,13 +23,15 @@ def timeline_cli(*args):
 
 
 def lifting_run(folder, speed, parameters=None):
-    """Beads at 10 mm + speed t, all moving up at ``speed``; pressure drop 0.5 W then 1.5 W."""
+    """A plug: beads spread evenly over 10-30 mm + speed t, all moving up at ``speed``; pressure
+    drop 0.5 W then 1.5 W."""
     run = synthetic.SyntheticRun(parameters={"nParticles": N, **(parameters or {})})
     run.pressure_drop = np.where(run.series_time < 0.5, 0.5, 1.5) * WEIGHT_PER_AREA
     rng = np.random.default_rng(4)
     x = rng.uniform(0.001, synthetic.N_COLUMNS * synthetic.CELL - 0.001, N)
+    z = rng.permutation(np.linspace(0.01, 0.03, N))
     for t in np.arange(0.0, 1.0, 0.1):
-        position = np.stack([x, np.full(N, synthetic.THICKNESS / 2), np.full(N, 0.01 + speed * t)], axis=1)
+        position = np.stack([x, np.full(N, synthetic.THICKNESS / 2), z + speed * t], axis=1)
         velocity = np.tile([0.0, 0.0, speed], (N, 1))
         run.add_frame(t, run.emulsion(), (position, velocity))
     return run.write(os.path.join(folder, "postProcessing", "cfdDem.h5"))
@@ -69,7 +72,10 @@ class Timeline(unittest.TestCase):
         np.testing.assert_allclose(packed["pressure_drop_over_weight"], [0.5] * 5 + [1.5] * 5, rtol=1e-9)
         self.assertAlmostEqual(packed["weight_per_area"], WEIGHT_PER_AREA, places=6)
         times = np.asarray(packed["particle_time"])
-        np.testing.assert_allclose(packed["mean_height"], 0.01 + 0.02 * times, atol=1e-9)
+        np.testing.assert_allclose(packed["mean_height"], 0.02 + 0.02 * times, atol=1e-9)
+        # the plug's bottom and top rise with it: 5 % and 95 % of the 10-30 mm spread
+        np.testing.assert_allclose(packed["height_5"], 0.011 + 0.02 * times, atol=1e-9)
+        np.testing.assert_allclose(packed["height_95"], 0.029 + 0.02 * times, atol=1e-9)
         np.testing.assert_allclose(series["fluidized"]["mean_speed"], 0.05, rtol=1e-9)
 
     def test_label_count_must_match(self):
