@@ -116,10 +116,11 @@ class Analysis:
 def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
                 max_match_distance=bubble_analysis.DEFAULT_MATCH_DISTANCE):
     """A1-A6 on a :class:`cfddem.run.Run`. ``start_time`` drops the earlier part of the series
-    and of the gas snapshots (the start-up); ``window`` is A2's averaging window."""
+    and of the gas and particle snapshots (the start-up); ``window`` is A2's averaging
+    window, the last ``window`` seconds after ``start_time``."""
     in_series = run.series_time >= start_time
     pdf = analyse_voidage_pdf(run.probe_voidage[in_series])
-    velocity = analyse_solid_velocity(run, window)
+    velocity = analyse_solid_velocity(run, window, start_time)
     frames = bubble_analysis.detect_frames(run, start_time)
     tables = bubble_analysis.track(frames, max_match_distance)
     spectrum = dominant_frequency(run.series_time[in_series], run.pressure_drop[in_series])

@@ -5,7 +5,8 @@ distributor (the paper's 20 x 80 cells of 0.0025 x 0.005 m on its 0.05 x 0.4 m b
 particle snapshot of the averaging window the velocity of a cell is the mean velocity of the
 particles whose centres are in it; the field is the average of these over the snapshots in
 which the cell holds particles. The window is the last ``window`` seconds (default 1 s, SPEC)
-or the whole run if shorter."""
+or the whole run if shorter, and never reaches before ``start_time`` (the start-up that
+``cfdDemAnalyse --start`` drops from every analysis)."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,10 +123,12 @@ def window_indices(times, window):
     return np.nonzero(times >= start - 1e-12 * max(1.0, abs(start)))[0]
 
 
-def analyse_solid_velocity(run, window=DEFAULT_WINDOW):
-    """A2 on a :class:`cfddem.run.Run`: snapshots with particles within the window."""
+def analyse_solid_velocity(run, window=DEFAULT_WINDOW, start_time=0.0):
+    """A2 on a :class:`cfddem.run.Run`: snapshots with particles within the window, none
+    before ``start_time``."""
     grid = VelocityGrid.for_width(run.width)
-    with_particles = [k for k in range(len(run.snapshot_time)) if run.has_particles(k)]
+    with_particles = [k for k in range(len(run.snapshot_time))
+                      if run.snapshot_time[k] >= start_time and run.has_particles(k)]
     times = run.snapshot_time[with_particles]
     chosen = [with_particles[i] for i in window_indices(times, window)]
 

@@ -36,6 +36,7 @@ class SolidVelocity(unittest.TestCase):
         run = load_run(built.write(os.path.join(cls.tmp.name, "v.h5")))
         cls.velocity = analyse_solid_velocity(run, window=1.0)
         cls.all = analyse_solid_velocity(run, window=10.0)
+        cls.after_start = analyse_solid_velocity(run, window=10.0, start_time=1.2)
         cls.velocities = [np.array(v) for v in velocities]
 
     @classmethod
@@ -59,6 +60,14 @@ class SolidVelocity(unittest.TestCase):
         r, c = self.cells[0]
         expected = np.mean([cell_velocity(r, c, k)[2] for k in range(5)])
         self.assertAlmostEqual(self.all.uz[r, c], expected, places=12)
+
+    def test_window_does_not_reach_before_the_start(self):
+        # a run shorter than start + window: the start-up (t < 1.2 s) stays out of A2
+        self.assertEqual(self.after_start.n_snapshots, 2)        # t = 1.5, 2.0
+        self.assertEqual(self.after_start.window_start, 1.5)
+        r, c = self.cells[0]
+        expected = np.mean([cell_velocity(r, c, k)[2] for k in (3, 4)])
+        self.assertAlmostEqual(self.after_start.uz[r, c], expected, places=12)
 
     def test_empty_cells_have_no_velocity(self):
         self.assertTrue(np.isnan(self.velocity.ux[0, 0]))        # (0 + 0) % 3 == 0: empty
