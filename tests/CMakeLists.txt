@@ -19,6 +19,13 @@ gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 add_executable(reference validation/reference.cpp)
 target_include_directories(reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
 
+# The validations' readers of the solver's function-object tables, over a resumed run's folders
+add_test(NAME validation.function_object_tables_over_restarts
+         COMMAND /usr/bin/python3 -m unittest -v test_validation
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+set_tests_properties(validation.function_object_tables_over_restarts PROPERTIES
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # --- LIGGGHTS with cohesion vdw, driven by input scripts --------------------------
 set(LIGGGHTS_BIN "" CACHE FILEPATH "the liggghts executable built by liggghts-plugins/Allwmake")
 set(LIGGGHTS_INCLUDE "" CACHE PATH "the prepared LIGGGHTS source (platforms/include/liggghts)")

@@ -22,8 +22,7 @@ G = 9.81
 
 
 def coupling_log(case):
-    path = os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat")
-    return validation.read_columns(path)
+    return validation.function_object_rows(case, "demCoupling", "coupling.dat")[0]
 
 
 def mean_pressure_drop(case, t_from):

@@ -109,7 +109,7 @@ def analyse(case):
     """The sweep's figures (a dict, fluidization.json's content)."""
     t, p_in, area = validation.patch_average(case, "inletPressure")
     _, p_out, _ = validation.patch_average(case, "outletPressure")
-    log = validation.read_columns(os.path.join(case, "postProcessing", "demCoupling", "0", "coupling.dat"))
+    log = validation.function_object_rows(case, "demCoupling", "coupling.dat")[0]
     mass = log[-1][2]
     gas = sum(r[3] for r in log) / len(log)
     weight = mass * G / area

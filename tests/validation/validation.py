@@ -34,13 +34,37 @@ def read_columns(path, comment="#"):
     return rows
 
 
+def function_object_rows(case, name, file):
+    """Rows of a function object's table, postProcessing/<name>/<start time>/<file>, over all
+    its start times as one series. A run resumed from a checkpoint at t0 writes its table
+    into a new folder <t0> (OpenFOAM's convention); its rows replace the earlier folders' from
+    t0 on (those the interrupted run wrote past its last checkpoint). Returns (rows, the
+    first table's path)."""
+    base = os.path.join(case, "postProcessing", name)
+    starts = []
+    for folder in os.listdir(base) if os.path.isdir(base) else []:
+        try:
+            start = float(folder)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(base, folder, file)):
+            starts.append((start, folder))
+    if not starts:
+        fail(f"{base}: no <start time>/{file}")
+    starts.sort()
+    rows = []
+    for start, folder in starts:
+        rows = [r for r in rows if r[0] < start - 1e-9 * max(1.0, start)]
+        rows += read_columns(os.path.join(base, folder, file))
+    return rows, os.path.join(base, starts[0][1], file)
+
+
 def patch_average(case, name):
     """(times, values, area) of the surfaceFieldValue areaAverage(p) function object `name`
-    (postProcessing/<name>/0/surfaceFieldValue.dat)."""
-    path = os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat")
-    with open(path) as f:
+    (postProcessing/<name>/<start time>/surfaceFieldValue.dat, over restarts)."""
+    rows, first = function_object_rows(case, name, "surfaceFieldValue.dat")
+    with open(first) as f:
         area = next(float(line.split(":")[1]) for line in f if line.startswith("# Area"))
-    rows = read_columns(path)
     return [r[0] for r in rows], [r[1] for r in rows], area
 
 

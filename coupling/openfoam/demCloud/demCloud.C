@@ -388,8 +388,23 @@ void Foam::demCoupling::demCloud::readDemCommands()
                 << demCommands_[i - 1].first() << " s" << exit(FatalIOError);
         }
     }
-    // commands before the start time took effect in the run that wrote it
-    demCommandsDone_ = demCommandsUntil(mesh_.time().value() - mesh_.time().deltaTValue());
+    // A run that goes on from a checkpoint has set its DEM up anew from the DEM input: the
+    // restart holds the particles, not what the commands before the start time changed (a
+    // fix's properties: -start fluidized's cohesion). Those commands run again now, in order.
+    demCommandsDone_ = 0;
+    const scalar start = mesh_.time().value();
+    for
+    (
+        const label n = demCommandsUntil(start - mesh_.time().deltaTValue());
+        demCommandsDone_ < n;
+        demCommandsDone_++
+    )
+    {
+        const Tuple2<scalar, string>& command = demCommands_[demCommandsDone_];
+        Info<< "DEM command of t = " << command.first() << " s, again on going on from t = "
+            << start << " s: " << command.second() << endl;
+        runDemCommand(command.second());
+    }
 }
 
 Foam::label Foam::demCoupling::demCloud::demCommandsUntil(const scalar t) const
@@ -415,14 +430,19 @@ void Foam::demCoupling::demCloud::runDemCommands()
     {
         const string& line = demCommands_[demCommandsDone_].second();
         Info<< "DEM command at t = " << intervalStart << " s: " << line << endl;
-        try
-        {
-            dem_->command(line);
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << e.what() << exit(FatalError);
-        }
+        runDemCommand(line);
+    }
+}
+
+void Foam::demCoupling::demCloud::runDemCommand(const string& line)
+{
+    try
+    {
+        dem_->command(line);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
     }
 }
 

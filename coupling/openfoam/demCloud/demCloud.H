@@ -137,7 +137,8 @@ private:
         scalar particleMass_;
 
         //- LIGGGHTS commands run once when the run reaches their time
-        //  (couplingProperties demCommands), and how many have run
+        //  (couplingProperties demCommands; a resumed run runs those before
+        //  its start time again first), and how many have run
         List<Tuple2<scalar, string>> demCommands_;
         label demCommandsDone_;
 
@@ -155,6 +156,7 @@ private:
         void readDemCommands();
         label demCommandsUntil(const scalar t) const;
         void runDemCommands();
+        void runDemCommand(const string& line);
         void checkCellSize() const;
         void sendParticlesToCells();
         void locate();

@@ -1,0 +1,61 @@
+"""The validations' readers of function-object tables (validation.py) on a resumed run: the
+run cut off at 0.4275 s went on from its 0.4 s checkpoint, so its tables are in
+postProcessing/<name>/0 and postProcessing/<name>/0.4, and the rows past 0.4 s in the first
+are the interrupted run's, replaced by the second's."""
+import os
+import tempfile
+import unittest
+
+import validation
+
+HEADER = """# Region type :          patch inlet
+# Faces                  : 12
+# Area                   : 1.67040000000000027e-04
+# Scale factor           : 1.00000000000000000e+00
+# Time                   \tareaAverage(p)
+"""
+
+
+def write_table(case, name, start, rows):
+    folder = os.path.join(case, "postProcessing", name, start)
+    os.makedirs(folder)
+    with open(os.path.join(folder, "surfaceFieldValue.dat"), "w") as f:
+        f.write(HEADER)
+        for t, p in rows:
+            f.write(f"{t:.5f}\t{p}\n")
+
+
+class ResumedRunTables(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.case = self.tmp.name
+        # the interrupted run: every 0.1 s to 0.4275 s (value 1); the resumed one from 0.4 s (2)
+        write_table(self.case, "inletPressure", "0", [(0.1 * k, 1.0) for k in range(5)] + [(0.4275, 1.0)])
+        write_table(self.case, "inletPressure", "0.4", [(0.4 + 0.1 * k, 2.0) for k in range(1, 7)])
+        os.makedirs(os.path.join(self.case, "postProcessing", "inletPressure", "notATime"))
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_series_goes_on_after_the_restart(self):
+        t, p, area = validation.patch_average(self.case, "inletPressure")
+        self.assertAlmostEqual(t[-1], 1.0)
+        self.assertAlmostEqual(area, 1.6704e-4)
+
+    def test_resumed_rows_replace_the_interrupted_ones(self):
+        t, p, _ = validation.patch_average(self.case, "inletPressure")
+        self.assertEqual(t, sorted(set(t)))                      # once each, in order
+        self.assertEqual([round(x, 4) for x in t],
+                         [0.0, 0.1, 0.2, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
+        self.assertEqual(p, [1.0] * 4 + [2.0] * 6)               # 0.4 and 0.4275 are gone
+
+    def test_a_run_never_resumed_reads_as_before(self):
+        case = os.path.join(self.case, "single")
+        write_table(case, "outletPressure", "0", [(0.1 * k, 3.0) for k in range(4)])
+        t, p, _ = validation.patch_average(case, "outletPressure")
+        self.assertEqual(len(t), 4)
+        self.assertEqual(p, [3.0] * 4)
+
+
+if __name__ == "__main__":
+    unittest.main()
