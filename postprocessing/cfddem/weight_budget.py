@@ -11,12 +11,12 @@ their vertical momentum. Divided by W:  dp A/W = 1 - walls + momentum rate + gas
 `walls` is the share of the weight the walls carry (F_walls,z / W; negative where they hold
 a rising bed down). A bubbling bed's dp falls short of W by what its walls carry.
 """
-import glob
 import io
 import os
 
 import numpy as np
 
+from .restart_tables import restart_tables
 from .run import GRAVITY, AnalysisInputError, particle_weight
 
 WALL_FORCES_IN_CASE = os.path.join("postProcessing", "demWallForces")
@@ -30,14 +30,11 @@ def case_folder(run_path):
 
 def read_wall_forces(case):
     """(time, wall names, force (rows, walls, 3) in N) of a case's wallForces.dat files, one
-    per start time: a run that went on from a checkpoint replaces the rows after it; a last
-    row cut off while it was written is left out. None
-    where the case has none (walls without store_force, or a run of before)."""
-    files = glob.glob(os.path.join(case, WALL_FORCES_IN_CASE, "*", "wallForces.dat"))
-    if not files:
-        return None
+    per start time, joined over a resumed run (restart_tables); a last row cut off while it
+    was written is left out. None where the case has none (walls without store_force, or a
+    run of before)."""
     parts, names = [], None
-    for path in sorted(files, key=lambda p: float(os.path.basename(os.path.dirname(p)))):
+    for path, until in restart_tables(os.path.join(case, WALL_FORCES_IN_CASE), "wallForces.dat"):
         with open(path) as f:
             text = f.read()
         header = text.split("\n", 1)[0].split()
@@ -56,8 +53,7 @@ def read_wall_forces(case):
             continue
         if rows.shape[1] != 1 + 3 * len(walls):
             raise AnalysisInputError(path, f"{rows.shape[1]} columns for {len(walls)} walls")
-        start = float(os.path.basename(os.path.dirname(path)))
-        parts = [p[p[:, 0] <= start + 1e-12] for p in parts] + [rows]
+        parts.append(rows[rows[:, 0] <= until])
     if not parts:
         return None
     rows = np.concatenate(parts)

@@ -1,7 +1,8 @@
 """The validations' readers of function-object tables (validation.py) on a resumed run: the
 run cut off at 0.4275 s went on from its 0.4 s checkpoint, so its tables are in
 postProcessing/<name>/0 and postProcessing/<name>/0.4, and the rows past 0.4 s in the first
-are the interrupted run's, replaced by the second's."""
+are the interrupted run's, replaced by the second's (the row at 0.4 s itself is the
+checkpoint's state, kept)."""
 import os
 import tempfile
 import unittest
@@ -46,8 +47,8 @@ class ResumedRunTables(unittest.TestCase):
         t, p, _ = validation.patch_average(self.case, "inletPressure")
         self.assertEqual(t, sorted(set(t)))                      # once each, in order
         self.assertEqual([round(x, 4) for x in t],
-                         [0.0, 0.1, 0.2, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
-        self.assertEqual(p, [1.0] * 4 + [2.0] * 6)               # 0.4 and 0.4275 are gone
+                         [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
+        self.assertEqual(p, [1.0] * 5 + [2.0] * 6)               # 0.4275 is gone
 
     def test_a_run_never_resumed_reads_as_before(self):
         case = os.path.join(self.case, "single")

@@ -4,6 +4,9 @@ case scripts:  VALIDATION <name> measured=<x> reference=<y> rel_error=<e> tolera
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "postprocessing"))
+from cfddem.restart_tables import restart_tables  # noqa: E402
+
 results = []
 
 
@@ -36,27 +39,14 @@ def read_columns(path, comment="#"):
 
 def function_object_rows(case, name, file):
     """Rows of a function object's table, postProcessing/<name>/<start time>/<file>, over all
-    its start times as one series. A run resumed from a checkpoint at t0 writes its table
-    into a new folder <t0> (OpenFOAM's convention); its rows replace the earlier folders' from
-    t0 on (those the interrupted run wrote past its last checkpoint). Returns (rows, the
-    first table's path)."""
+    its start times as one series (a resumed run's: cfddem.restart_tables). Returns (rows,
+    the first table's path)."""
     base = os.path.join(case, "postProcessing", name)
-    starts = []
-    for folder in os.listdir(base) if os.path.isdir(base) else []:
-        try:
-            start = float(folder)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(base, folder, file)):
-            starts.append((start, folder))
-    if not starts:
+    tables = restart_tables(base, file)
+    if not tables:
         fail(f"{base}: no <start time>/{file}")
-    starts.sort()
-    rows = []
-    for start, folder in starts:
-        rows = [r for r in rows if r[0] < start - 1e-9 * max(1.0, start)]
-        rows += read_columns(os.path.join(base, folder, file))
-    return rows, os.path.join(base, starts[0][1], file)
+    rows = [r for path, until in tables for r in read_columns(path) if r[0] <= until]
+    return rows, tables[0][0]
 
 
 def patch_average(case, name):
