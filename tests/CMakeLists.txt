@@ -244,3 +244,8 @@ set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
 add_test(NAME case.fluidized_start_switches_cohesion_on
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart)
 set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOUT 600 COST 100)
+# Allrun -ramp: the gas speed rises from 0 to U_g; the HDF5 records it, the packed bed's
+# pressure drop follows it, a resumed run goes on up the same ramp
+add_test(NAME case.gas_ramp
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/gasRamp ${CMAKE_CURRENT_BINARY_DIR}/cases/gasRamp)
+set_tests_properties(case.gas_ramp PROPERTIES TIMEOUT 600 COST 60)

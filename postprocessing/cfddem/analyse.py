@@ -7,6 +7,7 @@ plots, and the ``cfdDemAnalyse`` command.
 import argparse
 import json
 import os
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +22,7 @@ from .weight_budget import format_budget, weight_budget
 FORMAT = "cfdDem-analysis-1"
 UNITS = {
     "run.hamaker_constant": "J", "run.superficial_velocity": "m/s", "run.bond_number": "-",
+    "run.superficial_velocity_from": "s (the inlet at superficial_velocity since)",
     "run.hamaker_slot": "J (beads-slot faces)", "run.hamaker_wall": "J (beads-side walls and distributor)",
     "run.particle_diameter": "m", "run.particle_density": "kg/m^3",
     "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
@@ -79,6 +81,7 @@ class Analysis:
                 "hamaker_slot": run.hamaker_slot,
                 "hamaker_wall": run.hamaker_wall,
                 "superficial_velocity": run.superficial_velocity,
+                "superficial_velocity_from": run.superficial_velocity_from,
                 "bond_number": run.bond,
                 "particle_diameter": run.parameters.get("particleDiameter"),
                 "particle_density": run.parameters.get("particleDensity"),
@@ -154,9 +157,11 @@ def human_summary(summary):
     def fmt(value, spec=".4g"):
         return "-" if value is None else format(value, spec)
     run, pdf, vel = summary["run"], summary["voidage_pdf"], summary["solid_velocity"]
+    since = run.get("superficial_velocity_from")
+    reached = f" (from t = {since:.4g} s)" if since else ""
     lines = [f"run: {run['source']}  H = {fmt(run['hamaker_constant'])} J, "
              f"Hwall = {fmt(run.get('hamaker_wall'))} J, Hslot = {fmt(run.get('hamaker_slot'))} J, "
-             f"U_g = {fmt(run['superficial_velocity'])} m/s, Bo = {fmt(run['bond_number'])}",
+             f"U_g = {fmt(run['superficial_velocity'])} m/s{reached}, Bo = {fmt(run['bond_number'])}",
              f"A1 voidage PDF: emulsion peak {fmt(pdf['emulsion_peak_voidage'], '.3f')}, "
              f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",
              f"A2 solid velocity: {vel['n_snapshots']} snapshots, mean particle speed "
@@ -217,6 +222,10 @@ def main(argv=None):
     out_dir = args.out or default_output_folder(args.source)
     summary = analyse_to_folder(args.source, out_dir, args.window, args.start, args.distributor,
                                 band_scale=args.band_scale)
+    since = summary["run"]["superficial_velocity_from"]
+    if since and since > summary["run"]["start_time"]:
+        print(f"cfdDemAnalyse: warning: the gas reached U_g only at t = {since:.4g} s, after the "
+              f"analyses' start, t = {summary['run']['start_time']:.4g} s (give --start)", file=sys.stderr)
     print(human_summary(summary))
     print(f"wrote {os.path.join(out_dir, 'analysis.json')} and the plots")
     return 0

@@ -180,6 +180,12 @@ class Run:
         return _float_or_none(self.parameters.get("superficialVelocity"))
 
     @property
+    def superficial_velocity_from(self):
+        """The time since which the inlet has had superficial_velocity (0: from the start;
+        a gas speed ramped up, Allrun -ramp, reaches it later; None: an older file)."""
+        return _float_or_none(self.parameters.get("superficialVelocityFrom"))
+
+    @property
     def cross_section(self):
         """The domain's x-y extent (m^2), the slot's cross-section; None where not recorded."""
         p = self.parameters

@@ -15,7 +15,8 @@ class AnalyseCli(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.case = os.path.join(cls.tmp.name, "case")
         synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6,
-                            "hamakerWall": 1.8e-19, "hamakerSlot": 2e-20}).write(
+                            "hamakerWall": 1.8e-19, "hamakerSlot": 2e-20,
+                            "superficialVelocityFrom": 0.3}).write(
             os.path.join(cls.case, "postProcessing", "cfdDem.h5"))
         cls.result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
                                      cls.case, "--window", "0.5"],
@@ -62,6 +63,19 @@ class AnalyseCli(unittest.TestCase):
         for key in ("run.hamaker_wall", "run.hamaker_slot"):
             self.assertIn(key, self.summary()["units"])
         self.assertIn("H = 3.6e-19 J, Hwall = 1.8e-19 J, Hslot = 2e-20 J", self.result.stdout)
+
+    def test_gas_ramp_reached_late(self):
+        # a gas speed ramped up (Allrun -ramp): U_g holds from superficialVelocityFrom; an
+        # analysis starting before it says so, one starting after it does not
+        self.assertEqual(self.summary()["run"]["superficial_velocity_from"], 0.3)
+        self.assertIn("U_g = 0.6 m/s (from t = 0.3 s)", self.result.stdout)
+        self.assertIn("the gas reached U_g only at t = 0.3 s", self.result.stderr)
+        later = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                self.case, "--window", "0.5", "--start", "0.4",
+                                "--out", os.path.join(self.tmp.name, "later")],
+                               capture_output=True, text=True, timeout=300)
+        self.assertEqual(later.returncode, 0, later.stderr)
+        self.assertNotIn("reached U_g", later.stderr)
 
     def test_plots(self):
         for png in ("voidage_pdf.png", "solid_velocity.png", "bubble_diameter.png",

@@ -92,6 +92,8 @@ Foam::demCoupling::runOutput::runOutput
     probeCell_(-1),
     hamaker_(Zero),
     hamakerFrom_(-1),
+    superficialVelocity_(0),
+    superficialVelocityFrom_(-1),
     startTime_(U.mesh().time().value())
 {
     if (!enabled_)
@@ -177,6 +179,9 @@ Foam::demCoupling::runOutput::runOutput
             }
             hamaker_ = FixedList<scalar, 3>({h[0], h[1], h[2]});
             hamakerFrom_ = h[3];
+            // and the inlet's superficial velocity
+            file_->parameter("superficialVelocity", superficialVelocity_);
+            file_->parameter("superficialVelocityFrom", superficialVelocityFrom_);
             writeParameters(probe);
             const scalar t = runTime.value();
             nextSnapshot_ = nextMultiple(t, interval_);
@@ -300,20 +305,10 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
     reduce(volumeSum, sumOp<scalar>());
     const scalar n = scalar(dem.nGlobal());
 
-    // the superficial velocity entering at the inlet: eps_b U_b . S over the area
-    const label inlet = inletPatch_;
-    const scalarField& magSf = mesh.magSf().boundaryField()[inlet];
-    const scalar Ug =
-        -gSum
-        (
-            cloud_.voidfraction().boundaryField()[inlet]
-           *(U_.boundaryField()[inlet] & mesh.Sf().boundaryField()[inlet])
-        )/gSum(magSf);
-
     const dictionary& coupling = cloud_.dict();
     cfddem::RunFile& f = *file_;
     writeHamakerConstants();
-    f.setParameter("superficialVelocity", Ug);
+    writeSuperficialVelocity();
     f.setParameter("particleDiameter", n > 0 ? 2*radiusSum/n : 0.0);
     f.setParameter("particleDensity", volumeSum > 0 ? massSum/volumeSum : 0.0);
     f.setParameter("nParticles", n);
@@ -365,6 +360,29 @@ void Foam::demCoupling::runOutput::writeHamakerConstants()
 }
 
 
+void Foam::demCoupling::runOutput::writeSuperficialVelocity()
+{
+    // the superficial velocity entering at the inlet, eps_b U_b . S over its area: the
+    // latest, and since when it holds (a gas speed ramped up, Allrun -ramp, changes it)
+    const fvMesh& mesh = U_.mesh();
+    const label inlet = inletPatch_;
+    const scalar Ug =
+        -gSum
+        (
+            cloud_.voidfraction().boundaryField()[inlet]
+           *(U_.boundaryField()[inlet] & mesh.Sf().boundaryField()[inlet])
+        )/gSum(mesh.magSf().boundaryField()[inlet]);
+    if (superficialVelocityFrom_ >= 0 && Ug == superficialVelocity_)
+    {
+        return;
+    }
+    superficialVelocity_ = Ug;
+    superficialVelocityFrom_ = mesh.time().value();
+    file_->setParameter("superficialVelocity", Ug);
+    file_->setParameter("superficialVelocityFrom", superficialVelocityFrom_);
+}
+
+
 void Foam::demCoupling::runOutput::writeMesh()
 {
     const fvMesh& mesh = U_.mesh();
@@ -398,6 +416,7 @@ void Foam::demCoupling::runOutput::writeMesh()
 void Foam::demCoupling::runOutput::writeSnapshot()
 {
     writeHamakerConstants();
+    writeSuperficialVelocity();
     const scalar t = U_.mesh().time().value();
     const scalar dt = U_.mesh().time().deltaTValue();
     const bool withParticles =

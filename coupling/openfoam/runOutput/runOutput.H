@@ -74,6 +74,10 @@ class runOutput
         //  and the time since which they act (-1: none written yet)
         FixedList<scalar, 3> hamaker_;
         scalar hamakerFrom_;
+        //- The inlet's superficial velocity last written and the time since
+        //  which it holds (-1: none written yet; Allrun -ramp changes it)
+        scalar superficialVelocity_;
+        scalar superficialVelocityFrom_;
         const scalar startTime_;
         std::unique_ptr<cfddem::RunFile> file_;
 
@@ -86,6 +90,7 @@ class runOutput
         scalar analysisScale() const;
         void writeParameters(const point& probe);
         void writeHamakerConstants();
+        void writeSuperficialVelocity();
         void writeMesh();
         //- A snapshot now, with the particles when theirs is due; schedules
         //  the next
