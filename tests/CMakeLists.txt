@@ -247,5 +247,7 @@ set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOU
 # Allrun -ramp: the gas speed rises from 0 to U_g; the HDF5 records it, the packed bed's
 # pressure drop follows it, a resumed run goes on up the same ramp
 add_test(NAME case.gas_ramp
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/gasRamp ${CMAKE_CURRENT_BINARY_DIR}/cases/gasRamp)
-set_tests_properties(case.gas_ramp PROPERTIES TIMEOUT 600 COST 60)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/gasRamp ${CMAKE_CURRENT_BINARY_DIR}/cases/gasRamp
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+# the ci run's settled bed (the same 25 layers x 6 cells) saves settling one
+set_tests_properties(case.gas_ramp PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 60)
