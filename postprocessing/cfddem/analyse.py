@@ -24,6 +24,7 @@ UNITS = {
     "run.hamaker_constant": "J", "run.superficial_velocity": "m/s", "run.bond_number": "-",
     "run.superficial_velocity_from": "s (the inlet at superficial_velocity since)",
     "run.hamaker_slot": "J (beads-slot faces)", "run.hamaker_wall": "J (beads-side walls and distributor)",
+    "run.friction_slot": "- (beads-slot faces)", "run.friction_wall": "- (beads-side walls and distributor)",
     "run.particle_diameter": "m", "run.particle_density": "kg/m^3",
     "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
     "run.band_scale": "- (A3/A4 bands = the paper's x this; a reduced bed's analysisScale)",
@@ -80,6 +81,8 @@ class Analysis:
                 "hamaker_constant": run.hamaker_constant,
                 "hamaker_slot": run.hamaker_slot,
                 "hamaker_wall": run.hamaker_wall,
+                "friction_slot": run.friction_slot,
+                "friction_wall": run.friction_wall,
                 "superficial_velocity": run.superficial_velocity,
                 "superficial_velocity_from": run.superficial_velocity_from,
                 "bond_number": run.bond,
@@ -161,7 +164,8 @@ def human_summary(summary):
     reached = f" (from t = {since:.4g} s)" if since else ""
     lines = [f"run: {run['source']}  H = {fmt(run['hamaker_constant'])} J, "
              f"Hwall = {fmt(run.get('hamaker_wall'))} J, Hslot = {fmt(run.get('hamaker_slot'))} J, "
-             f"U_g = {fmt(run['superficial_velocity'])} m/s{reached}, Bo = {fmt(run['bond_number'])}",
+             f"U_g = {fmt(run['superficial_velocity'])} m/s{reached}, Bo = {fmt(run['bond_number'])}, "
+             f"friction walls {fmt(run.get('friction_wall'))}, slot faces {fmt(run.get('friction_slot'))}",
              f"A1 voidage PDF: emulsion peak {fmt(pdf['emulsion_peak_voidage'], '.3f')}, "
              f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",
              f"A2 solid velocity: {vel['n_snapshots']} snapshots, mean particle speed "

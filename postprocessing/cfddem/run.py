@@ -176,6 +176,17 @@ class Run:
         return _float_or_none(self.parameters.get("hamakerWall"))
 
     @property
+    def friction_slot(self):
+        """The beads' friction coefficient on the slot faces (None: an older file, or an
+        input without that wall type)."""
+        return _friction_or_none(self.parameters.get("frictionSlot"))
+
+    @property
+    def friction_wall(self):
+        """The beads' friction coefficient on the side walls and the distributor (None: as above)."""
+        return _friction_or_none(self.parameters.get("frictionWall"))
+
+    @property
     def superficial_velocity(self):
         return _float_or_none(self.parameters.get("superficialVelocity"))
 
@@ -245,6 +256,13 @@ def _float_or_none(value):
         return float(np.asarray(value).reshape(-1)[0])
     except (TypeError, ValueError):
         return None
+
+
+def _friction_or_none(value):
+    """A friction coefficient of the run's parameters: runOutput writes -1 where the input
+    has no such atom type."""
+    value = _float_or_none(value)
+    return None if value is None or value < 0 else value
 
 
 def _decode(value):

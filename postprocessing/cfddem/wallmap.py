@@ -9,7 +9,8 @@ bed at one U_g for several bead H and slot-face H_slot. For each run, after the 
 - the mean particle speed over the snapshots (a plug: about 1e-3 m/s and below);
 - the friction-capacity estimate: the beads within the cut-off distance of a slot face in
   the first snapshot (the settled bed), each pulled onto the face by the particle-wall force
-  at h_min, F_w = H_slot R / (6 h_min^2) (SPEC section 2), and held by friction mu F_w:
+  at h_min, F_w = H_slot R / (6 h_min^2) (SPEC section 2), and held by friction mu F_w
+  (mu: each run's slot-face friction, Allrun -muSlot, unless --friction gives one for all):
       capacity / weight = mu N_face F_w / (N m g),
   the most the two faces can carry, so a bed with capacity / weight above about 1 can stay
   a plug (the gas then pushes with up to its weight plus the capacity).
@@ -32,6 +33,7 @@ from .run import (AnalysisInputError, GRAVITY, MIN_SEPARATION, RUN_FILE_IN_CASE,
                   bond_number, load_run, particle_weight)
 
 CUTOFF_FRACTION = 0.05  # of the weight: SPEC section 2's default cut-off
+DEFAULT_FRICTION = 0.3  # Table 2: the beads' sliding friction, on walls as on beads
 
 
 def find_runs(folder):
@@ -63,9 +65,12 @@ def friction_capacity(y, radius, density, slot_min, slot_max, hamaker_slot, fric
     return int(np.count_nonzero(at_face)), float(friction * np.sum(force[at_face]) / weight)
 
 
-def summarise(case, t_from, friction):
-    """One run's row of the map."""
+def summarise(case, t_from, friction=None):
+    """One run's row of the map; friction None: the run's own slot-face friction (its HDF5
+    frictionSlot, Allrun -muSlot), SPEC's 0.3 for a file written before it was kept."""
     run = load_run(case)
+    if friction is None:
+        friction = DEFAULT_FRICTION if run.friction_slot is None else run.friction_slot
     h, h_slot = run.hamaker_constant, run.hamaker_slot
     if h is None or h_slot is None:
         raise AnalysisInputError(run.path, "has no hamakerConstant or hamakerSlot parameter "
@@ -101,6 +106,7 @@ def summarise(case, t_from, friction):
         "mean_particle_speed": float(np.mean(speeds)),
         "beads_at_slot_faces": n_face,
         "beads": int(len(first.radius)),
+        "friction_slot": friction,
         "friction_capacity_over_weight": capacity,
         "averaged_from": t_from,
     }
@@ -144,7 +150,9 @@ def main(argv=None):
     ap.add_argument("folder", help="the map folder (runs in sub-folders)")
     ap.add_argument("--from", dest="t_from", type=float, default=0.1,
                     help="start of the averages, after the start-up (s, default 0.1)")
-    ap.add_argument("--friction", type=float, default=0.3, help="bead-wall friction (SPEC: 0.3)")
+    ap.add_argument("--friction", type=float,
+                    help="the slot faces' friction for every run (default: each run's own, "
+                         f"its Allrun -muSlot; {DEFAULT_FRICTION} in older files)")
     ap.add_argument("--plug-speed", type=float, default=0.01,
                     help="mean speed below which a bed is a plug (m/s, default 0.01)")
     ap.add_argument("--out", help="output folder (default: the map folder)")

@@ -16,6 +16,7 @@ class AnalyseCli(unittest.TestCase):
         cls.case = os.path.join(cls.tmp.name, "case")
         synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6,
                             "hamakerWall": 1.8e-19, "hamakerSlot": 2e-20,
+                            "frictionWall": 0.3, "frictionSlot": 0.0,
                             "superficialVelocityFrom": 0.3}).write(
             os.path.join(cls.case, "postProcessing", "cfdDem.h5"))
         cls.result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
@@ -63,6 +64,16 @@ class AnalyseCli(unittest.TestCase):
         for key in ("run.hamaker_wall", "run.hamaker_slot"):
             self.assertIn(key, self.summary()["units"])
         self.assertIn("H = 3.6e-19 J, Hwall = 1.8e-19 J, Hslot = 2e-20 J", self.result.stdout)
+
+    def test_walls_friction(self):
+        # the HDF5 parameters frictionWall and frictionSlot (Allrun -muWall, -muSlot) reach
+        # analysis.json and the summary; 0, frictionless slot faces, is a value, not "none"
+        run = self.summary()["run"]
+        self.assertEqual(run["friction_wall"], 0.3)
+        self.assertEqual(run["friction_slot"], 0.0)
+        for key in ("run.friction_wall", "run.friction_slot"):
+            self.assertIn(key, self.summary()["units"])
+        self.assertIn("friction walls 0.3, slot faces 0", self.result.stdout)
 
     def test_gas_ramp_reached_late(self):
         # a gas speed ramped up (Allrun -ramp): U_g holds from superficialVelocityFrom; an

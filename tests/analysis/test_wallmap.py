@@ -43,14 +43,19 @@ def weight_per_area():
 class WallMap(unittest.TestCase):
     # slot fraction: (pressure drop / weight, mean speed)
     RUNS = {0.0: (1.0, 0.12), 0.5: (1.6, 0.02), 1.0: (2.4, 0.0005)}
+    # slot fraction: the file's frictionSlot (Allrun -muSlot); absent: a file from before it
+    FRICTION = {0.0: 0.3, 0.5: 0.15}
 
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.folder = os.path.join(cls.tmp.name, "map")
         for fraction, (ratio, speed) in cls.RUNS.items():
-            run = synthetic.SyntheticRun(n_rows=20, parameters={"hamakerConstant": H, "hamakerSlot": fraction * H,
-                                                               "hamakerWall": 0.0, "superficialVelocity": 0.6})
+            parameters = {"hamakerConstant": H, "hamakerSlot": fraction * H, "hamakerWall": 0.0,
+                          "superficialVelocity": 0.6}
+            if fraction in cls.FRICTION:
+                parameters["frictionSlot"] = cls.FRICTION[fraction]
+            run = synthetic.SyntheticRun(n_rows=20, parameters=parameters)
             run.series_time = np.arange(0.0, 0.5, 1e-3)
             # a start-up spike, then the plateau: only t >= 0.1 s counts
             run.pressure_drop = np.where(run.series_time < 0.1, 10 * weight_per_area(),
@@ -83,12 +88,14 @@ class WallMap(unittest.TestCase):
         self.assertEqual([self.rows[f]["plug"] for f in (0.0, 0.5, 1.0)], [False, False, True])
 
     def test_friction_capacity(self):
-        # mu N_face H_slot R / (6 h_min^2) / (N m g), SPEC section 2's wall force at h_min
+        # mu N_face H_slot R / (6 h_min^2) / (N m g), SPEC section 2's wall force at h_min, with
+        # each run's own mu (0.15 for the 0.5 run; 0.3, Table 2, for a file without frictionSlot)
         mass = RHO * 4 / 3 * math.pi * R ** 3
-        for fraction in (0.5, 1.0):
+        for fraction, mu in ((0.5, 0.15), (1.0, 0.3)):
             row = self.rows[fraction]
             self.assertEqual(row["beads_at_slot_faces"], N_FACE)
-            expected = 0.3 * N_FACE * fraction * H * R / (6 * 0.4e-9 ** 2) / (N * mass * 9.81)
+            self.assertEqual(row["friction_slot"], mu)
+            expected = mu * N_FACE * fraction * H * R / (6 * 0.4e-9 ** 2) / (N * mass * 9.81)
             self.assertAlmostEqual(row["friction_capacity_over_weight"], expected, places=9)
         self.assertEqual(self.rows[0.0]["friction_capacity_over_weight"], 0.0)
 

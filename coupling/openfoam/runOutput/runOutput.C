@@ -309,6 +309,12 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
     cfddem::RunFile& f = *file_;
     writeHamakerConstants();
     writeSuperficialVelocity();
+    // the contact law's friction coefficients (DEM/material.in; Allrun -muSlot, -muWall):
+    // bead-bead (types 1 1), beads against the slot faces (1 2) and the side walls (1 3);
+    // -1 where the input has no such atom type (0 is a friction coefficient)
+    f.setParameter("frictionBeads", dem.pairProperty("coefficientFriction", 1, 1, -1.0));
+    f.setParameter("frictionSlot", dem.pairProperty("coefficientFriction", 1, 2, -1.0));
+    f.setParameter("frictionWall", dem.pairProperty("coefficientFriction", 1, 3, -1.0));
     f.setParameter("particleDiameter", n > 0 ? 2*radiusSum/n : 0.0);
     f.setParameter("particleDensity", volumeSum > 0 ? massSum/volumeSum : 0.0);
     f.setParameter("nParticles", n);
