@@ -378,13 +378,7 @@ void Foam::demCoupling::runOutput::writeSuperficialVelocity()
             cloud_.voidfraction().boundaryField()[inlet]
            *(U_.boundaryField()[inlet] & mesh.Sf().boundaryField()[inlet])
         )/gSum(mesh.magSf().boundaryField()[inlet]);
-    // to round-off: the same inlet summed over other ranks (a run resumed on another split)
-    // differs in its last bits, and is not a new gas speed
-    if
-    (
-        superficialVelocityFrom_ >= 0
-     && mag(Ug - superficialVelocity_) <= 1e-12*max(mag(Ug), SMALL)
-    )
+    if (superficialVelocityFrom_ >= 0 && Ug == superficialVelocity_)
     {
         return;
     }
