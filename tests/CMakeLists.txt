@@ -230,6 +230,13 @@ foreach(np 1 2 4)
   set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900
                        PROCESSORS ${cores} COST 300)
 endforeach()
+# Allrun -resume on other ranks: a 2-rank run goes on serially, and on 2 ranks split in bands
+# instead of columns (the gas joined and split anew, the DEM given the new grid)
+add_test(NAME case.resume_on_other_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/resumeOnOtherRanks ${CMAKE_CURRENT_BINARY_DIR}/cases/resumeOnOtherRanks
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+set_tests_properties(case.resume_on_other_ranks PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600
+                     PROCESSORS 2 COST 150)
 # OpenFOAM's DPMFoam on the same bed (cases/dpmFoamBed), converted and compared: 20 steps
 add_test(NAME case.dpmfoam_converts_and_compares
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoam

@@ -115,14 +115,16 @@ RunFile::RunFile(MPI_Comm comm, const std::string& h5Path, const std::vector<std
 
 namespace {
 
-// The whole of a 1-D dataset of doubles, read by every rank
+// The whole of a dataset of doubles (rows of any width, row after row), read by every rank
 std::vector<double> readAll(hid_t file, const std::string& name)
 {
     Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0) return {};
     Handle space{H5Dget_space(set.id), H5Sclose};
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space.id, &n, nullptr);
+    hsize_t dims[2] = {0, 1};
+    if (H5Sget_simple_extent_ndims(space.id) > 2) return {};
+    H5Sget_simple_extent_dims(space.id, dims, nullptr);
+    const hsize_t n = dims[0] * dims[1];
     std::vector<double> values(n);
     if (n > 0 && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) return {};
     return values;
@@ -205,6 +207,15 @@ bool RunFile::parameter(const std::string& name, double& value) const
     if (H5Aexists(parameters_, name.c_str()) <= 0) return false;
     Handle attribute{H5Aopen(parameters_, name.c_str(), H5P_DEFAULT), H5Aclose};
     return attribute.id >= 0 && H5Aread(attribute.id, H5T_NATIVE_DOUBLE, &value) >= 0;
+}
+
+std::vector<double> RunFile::cellCentres() const
+{
+    std::vector<double> centres = readAll(file_, "mesh/cellCentres");
+    if (static_cast<long long>(centres.size()) != 3 * nCells_)
+        throw RunFileError(path_ + ": cannot read /mesh/cellCentres (" + std::to_string(centres.size())
+                           + " values for " + std::to_string(nCells_) + " cells)");
+    return centres;
 }
 
 RunFile::~RunFile()

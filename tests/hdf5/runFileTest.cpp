@@ -365,6 +365,29 @@ TEST(RunFile, GoesOnFromACheckpoint)
     EXPECT_EQ(count, 8u);  // 4 gas + 4 particle grids
 }
 
+// A run going on on other ranks maps its cells to the file's rows by their centres
+// (runOutput): every rank reads all the centres, in the order of the ranks that wrote them
+TEST(RunFile, EveryRankReadsTheCellCentresInTheFilesOrder)
+{
+    const int me = rank(), n = size();
+    const std::string path = testFile("centres");
+    {
+        cfddem::RunFile file(MPI_COMM_WORLD, path, {"time"});
+        const int cells = me + 1;
+        std::vector<double> centres, volumes(cells, 1e-9), points(24, 0.0);
+        std::vector<long long> hexahedra(8 * cells, 0);
+        for (int row = 0; row < cells; row++) centres.insert(centres.end(), {cellValue(me, row), 1.0, -2.0});
+        file.writeMesh(centres, volumes, points, hexahedra);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    cfddem::RunFile file(MPI_COMM_WORLD, path, {"time"}, {}, 0.0);
+    const std::vector<double> centres = file.cellCentres();
+    std::vector<double> expected;
+    for (int r = 0; r < n; r++)
+        for (int row = 0; row <= r; row++) expected.insert(expected.end(), {cellValue(r, row), 1.0, -2.0});
+    EXPECT_EQ(centres, expected);
+}
+
 TEST(RunFile, GoingOnWithoutTheFileNamesIt)
 {
     try

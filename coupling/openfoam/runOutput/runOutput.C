@@ -7,6 +7,7 @@
 #include "surfaceFields.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
+#include "globalIndex.H"
 
 #include <cmath>
 
@@ -170,6 +171,7 @@ Foam::demCoupling::runOutput::runOutput
                 )
             );
             checkResumedFile();
+            mapCellsToFile();
             // the Hamaker constants as the file has them, and since when
             double h[4] = {0, 0, 0, -1};
             const char* names[4] = {"hamakerConstant", "hamakerSlot", "hamakerWall", "hamakerFrom"};
@@ -378,7 +380,13 @@ void Foam::demCoupling::runOutput::writeSuperficialVelocity()
             cloud_.voidfraction().boundaryField()[inlet]
            *(U_.boundaryField()[inlet] & mesh.Sf().boundaryField()[inlet])
         )/gSum(mesh.magSf().boundaryField()[inlet]);
-    if (superficialVelocityFrom_ >= 0 && Ug == superficialVelocity_)
+    // to round-off: the same inlet summed over other ranks (a run resumed on another split)
+    // differs in its last bits, and is not a new gas speed
+    if
+    (
+        superficialVelocityFrom_ >= 0
+     && mag(Ug - superficialVelocity_) <= 1e-12*max(mag(Ug), SMALL)
+    )
     {
         return;
     }
@@ -428,17 +436,7 @@ void Foam::demCoupling::runOutput::writeSnapshot()
     const bool withParticles =
         t >= nextParticleSnapshot_*particleInterval_ - 0.5*dt;
 
-    cfddem::GasRows gas;
-    const scalarField& eps = cloud_.voidfraction().primitiveField();
-    gas.voidage.assign(eps.begin(), eps.end());
-    for (const vector& u : U_.primitiveField())
-    {
-        gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
-    }
-    for (const scalar pk : p_.primitiveField())
-    {
-        gas.p.push_back(pk*rho_.value());
-    }
+    const cfddem::GasRows gas(gasRows());
     if (withParticles)
     {
         file_->writeSnapshot(t, particleRows(), gas);
@@ -450,6 +448,106 @@ void Foam::demCoupling::runOutput::writeSnapshot()
     }
     // the next is due at the next multiple of the interval
     nextSnapshot_ = nextMultiple(t, interval_);
+}
+
+
+void Foam::demCoupling::runOutput::mapCellsToFile()
+{
+    const fvMesh& mesh = U_.mesh();
+    const std::vector<double> centres(file_->cellCentres());
+    labelList rows(mesh.nCells(), -1);
+    for (size_t i = 0; i < centres.size()/3; i++)
+    {
+        const point c(centres[3*i], centres[3*i + 1], centres[3*i + 2]);
+        const label celli = mesh.findCell(c);
+        if (celli >= 0)
+        {
+            rows[celli] = label(i);
+        }
+    }
+    const label unmatched = rows.find(-1);
+    if (unmatched >= 0)
+    {
+        FatalErrorInFunction
+            << "cell " << unmatched << " at " << mesh.C()[unmatched] << " holds"
+            << " none of the cell centres of the run's HDF5 file: not the mesh"
+            << " it was written on" << exit(FatalError);
+    }
+    // the split that wrote the file, or another (a run resumed on other ranks)
+    const label offset = globalIndex(mesh.nCells()).localStart();
+    bool inRankOrder = true;
+    forAll(rows, celli)
+    {
+        inRankOrder = inRankOrder && rows[celli] == offset + celli;
+    }
+    if (returnReduce(inRankOrder, andOp<bool>()))
+    {
+        fileRows_.clear();
+        return;
+    }
+    fileRows_ = rows;
+    Info<< "HDF5 output: the run is split otherwise than when its file was"
+        << " written; its gas snapshots go in the file's cell order" << endl;
+}
+
+
+cfddem::GasRows Foam::demCoupling::runOutput::gasRows() const
+{
+    const scalarField& eps = cloud_.voidfraction().primitiveField();
+    const vectorField& U = U_.primitiveField();
+    const scalarField& p = p_.primitiveField();
+    cfddem::GasRows gas;
+    if (fileRows_.empty())
+    {
+        gas.voidage.assign(eps.begin(), eps.end());
+        for (const vector& u : U)
+        {
+            gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
+        }
+        for (const scalar pk : p)
+        {
+            gas.p.push_back(pk*rho_.value());
+        }
+        return gas;
+    }
+    // another split than the file's: every rank's cells to the master, which
+    // passes them all in the file's order (the gas is small beside the beads)
+    List<labelList> rows(Pstream::nProcs());
+    List<scalarList> values(Pstream::nProcs());
+    rows[Pstream::myProcNo()] = fileRows_;
+    scalarList& mine = values[Pstream::myProcNo()];
+    mine.resize(5*eps.size());
+    forAll(eps, celli)
+    {
+        mine[5*celli] = eps[celli];
+        mine[5*celli + 1] = U[celli].x();
+        mine[5*celli + 2] = U[celli].y();
+        mine[5*celli + 3] = U[celli].z();
+        mine[5*celli + 4] = p[celli]*rho_.value();
+    }
+    Pstream::gatherList(rows);
+    Pstream::gatherList(values);
+    if (Pstream::master())
+    {
+        const label n = label(file_->cells());
+        gas.voidage.resize(n);
+        gas.U.resize(3*n);
+        gas.p.resize(n);
+        forAll(rows, proci)
+        {
+            forAll(rows[proci], j)
+            {
+                const label i = rows[proci][j];
+                const scalar* v = &values[proci][5*j];
+                gas.voidage[i] = v[0];
+                gas.U[3*i] = v[1];
+                gas.U[3*i + 1] = v[2];
+                gas.U[3*i + 2] = v[3];
+                gas.p[i] = v[4];
+            }
+        }
+    }
+    return gas;
 }
 
 

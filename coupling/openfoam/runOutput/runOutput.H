@@ -80,6 +80,11 @@ class runOutput
         scalar superficialVelocityFrom_;
         const scalar startTime_;
         std::unique_ptr<cfddem::RunFile> file_;
+        //- The file's row of each of this rank's cells where the run goes on
+        //  split otherwise than the split that wrote the file (the file keeps
+        //  that split's cell order); empty: this rank's cells follow the lower
+        //  ranks' in their own order
+        labelList fileRows_;
 
     // Private Member Functions
 
@@ -92,6 +97,12 @@ class runOutput
         void writeHamakerConstants();
         void writeSuperficialVelocity();
         void writeMesh();
+        //- Going on from a checkpoint: where the file holds each cell (by its
+        //  centre, OpenFOAM's mesh search), fileRows_ when not in rank order
+        void mapCellsToFile();
+        //- This rank's gas at a snapshot; all of it on the master, in the
+        //  file's cell order, where fileRows_ says the split is another
+        cfddem::GasRows gasRows() const;
         //- A snapshot now, with the particles when theirs is due; schedules
         //  the next
         void writeSnapshot();

@@ -100,6 +100,9 @@ public:
     long long cells() const { return nCells_; }
     // A scalar of /parameters; false where the file has none
     bool parameter(const std::string& name, double& value) const;
+    // The mesh's cell centres as the file holds them (rows of 3, all ranks' cells in the
+    // order of the split that wrote the file), read by every rank
+    std::vector<double> cellCentres() const;
 
 private:
     void check(long long status, const std::string& what) const;
