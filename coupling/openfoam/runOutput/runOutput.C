@@ -9,6 +9,7 @@
 #include "OSspecific.H"
 #include "globalIndex.H"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -493,61 +494,60 @@ void Foam::demCoupling::runOutput::mapCellsToFile()
 
 cfddem::GasRows Foam::demCoupling::runOutput::gasRows() const
 {
-    const scalarField& eps = cloud_.voidfraction().primitiveField();
-    const vectorField& U = U_.primitiveField();
-    const scalarField& p = p_.primitiveField();
     cfddem::GasRows gas;
+    const scalarField& eps = cloud_.voidfraction().primitiveField();
+    gas.voidage.assign(eps.begin(), eps.end());
+    for (const vector& u : U_.primitiveField())
+    {
+        gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
+    }
+    for (const scalar pk : p_.primitiveField())
+    {
+        gas.p.push_back(pk*rho_.value());
+    }
     if (fileRows_.empty())
     {
-        gas.voidage.assign(eps.begin(), eps.end());
-        for (const vector& u : U)
-        {
-            gas.U.insert(gas.U.end(), {u.x(), u.y(), u.z()});
-        }
-        for (const scalar pk : p)
-        {
-            gas.p.push_back(pk*rho_.value());
-        }
         return gas;
     }
-    // another split than the file's: every rank's cells to the master, which
+    // another split than the file's: every rank's rows to the master, which
     // passes them all in the file's order (the gas is small beside the beads)
-    List<labelList> rows(Pstream::nProcs());
-    List<scalarList> values(Pstream::nProcs());
-    rows[Pstream::myProcNo()] = fileRows_;
-    scalarList& mine = values[Pstream::myProcNo()];
-    mine.resize(5*eps.size());
-    forAll(eps, celli)
+    const label me = Pstream::myProcNo();
+    auto gathered = [me](const std::vector<double>& mine)
     {
-        mine[5*celli] = eps[celli];
-        mine[5*celli + 1] = U[celli].x();
-        mine[5*celli + 2] = U[celli].y();
-        mine[5*celli + 3] = U[celli].z();
-        mine[5*celli + 4] = p[celli]*rho_.value();
-    }
+        List<scalarList> all(Pstream::nProcs());
+        all[me].resize(label(mine.size()));
+        std::copy(mine.begin(), mine.end(), all[me].begin());
+        Pstream::gatherList(all);
+        return all;
+    };
+    List<labelList> rows(Pstream::nProcs());
+    rows[me] = fileRows_;
     Pstream::gatherList(rows);
-    Pstream::gatherList(values);
+    const List<scalarList> voidage(gathered(gas.voidage));
+    const List<scalarList> U(gathered(gas.U));
+    const List<scalarList> p(gathered(gas.p));
+    cfddem::GasRows inFileOrder;
     if (Pstream::master())
     {
         const label n = label(file_->cells());
-        gas.voidage.resize(n);
-        gas.U.resize(3*n);
-        gas.p.resize(n);
+        inFileOrder.voidage.resize(n);
+        inFileOrder.U.resize(3*n);
+        inFileOrder.p.resize(n);
         forAll(rows, proci)
         {
             forAll(rows[proci], j)
             {
                 const label i = rows[proci][j];
-                const scalar* v = &values[proci][5*j];
-                gas.voidage[i] = v[0];
-                gas.U[3*i] = v[1];
-                gas.U[3*i + 1] = v[2];
-                gas.U[3*i + 2] = v[3];
-                gas.p[i] = v[4];
+                inFileOrder.voidage[i] = voidage[proci][j];
+                for (label d = 0; d < 3; d++)
+                {
+                    inFileOrder.U[3*i + d] = U[proci][3*j + d];
+                }
+                inFileOrder.p[i] = p[proci][j];
             }
         }
     }
-    return gas;
+    return inFileOrder;
 }
 
 
