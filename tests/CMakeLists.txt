@@ -258,6 +258,11 @@ add_test(NAME case.gas_ramp
                  ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 # the ci run's settled bed (the same 25 layers x 6 cells) saves settling one
 set_tests_properties(case.gas_ramp PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 60)
+# cfdDemFoam's progress lines between writes (controlDict progressInterval), on 2 ranks
+add_test(NAME case.progress_lines
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/progressLines ${CMAKE_CURRENT_BINARY_DIR}/cases/progressLines
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+set_tests_properties(case.progress_lines PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 40)
 # Allrun -muSlot, -muWall: each kind of wall's friction reaches the DEM and the HDF5 file;
 # frictionless slot faces hold nothing
 add_test(NAME case.wall_friction

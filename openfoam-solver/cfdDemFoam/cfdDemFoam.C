@@ -90,6 +90,10 @@ int main(int argc, char *argv[])
             cloud.writeCheckpoint();
             progress.report(cloud);
         }
+        else if (progress.due())
+        {
+            progress.report(cloud);
+        }
     }
 
     if (!runTime.writeTime())

@@ -5,11 +5,14 @@ Class
     runProgress
 
 Description
-    The progress line a long CFD-DEM run prints at each write: simulated
-    time, percent done, ETA, and where the wall time went (DEM, coupling,
-    CFD), e.g.
+    The progress line a long CFD-DEM run prints at each write, and between
+    writes every controlDict `progressInterval` seconds of wall time
+    (default 300; 0: at writes only): simulated time, percent done, ETA,
+    and where the wall time went (DEM, coupling, CFD), e.g.
         Progress: t = 0.25 s of 1 s (25.0 %), ETA 00:03:10 | wall 63 s:
         DEM 41 s (65 %), coupling 9 s (14 %), CFD 13 s (21 %)
+    The master's clock decides when a line is due, for every rank, since the
+    report gathers from all of them.
 
 \*---------------------------------------------------------------------------*/
 
@@ -30,6 +33,8 @@ class runProgress
     const Foam::Time& runTime_;
     const Foam::scalar startTime_;
     const clock::time_point wallStart_;
+    const Foam::scalar interval_;
+    Foam::scalar lastReport_ = 0;
     clock::time_point cfdStart_;
     Foam::scalar cfd_ = 0;
     Foam::label steps_ = 0;
@@ -46,19 +51,48 @@ public:
         runTime_(runTime),
         startTime_(runTime.value()),
         wallStart_(clock::now()),
+        interval_
+        (
+            runTime.controlDict().lookupOrDefault<Foam::scalar>
+            (
+                "progressInterval", 300
+            )
+        ),
         cfdStart_(wallStart_)
-    {}
+    {
+        if (interval_ < 0)
+        {
+            FatalIOErrorInFunction(runTime.controlDict())
+                << "progressInterval is " << interval_ << "; it must be the"
+                << " wall-clock seconds between progress lines, or 0 for a"
+                << " line at each write only" << Foam::exit(Foam::FatalIOError);
+        }
+    }
+
+    //- Whether a progress line is due between writes (the same answer on
+    //  every rank)
+    bool due()
+    {
+        if (interval_ <= 0)
+        {
+            return false;
+        }
+        bool now = since(wallStart_) - lastReport_ >= interval_;
+        Foam::Pstream::scatter(now);
+        return now;
+    }
 
     void startCfd() { cfdStart_ = clock::now(); }
     void stopCfd() { cfd_ += since(cfdStart_); steps_++; }
 
     Foam::scalar cfdSeconds() const { return cfd_; }
 
-    void report(const Foam::demCoupling::demCloud& cloud) const
+    void report(const Foam::demCoupling::demCloud& cloud)
     {
         const Foam::demCoupling::demCloud::timings& t = cloud.wallTimes();
         using Foam::scalar;
         const scalar wall = since(wallStart_);
+        lastReport_ = wall;
         const scalar span = runTime_.endTime().value() - startTime_;
         const scalar done = span > 0 ? (runTime_.value() - startTime_)/span : 1;
         const scalar eta = done > 0 ? wall*(1 - done)/done : 0;

@@ -6,7 +6,8 @@ t >= --from:
   - circulation: the beads in the bed (below the height that holds 95 % of them, each
     snapshot) rise in the centre (the middle half of the width) and fall at the walls (the
     outer quarters): the time means of their vertical velocities, each with its 95 % CI
-    from --blocks block means (snapshots close in time are not independent), are above and
+    from --blocks block means (snapshots close in time are not independent; by default 10,
+    or as many as a short window's snapshots allow, 2 a block, at least 3), are above and
     below 0;
   - the mean pressure drop is the (particle + gas) weight per area within --tolerance;
     the beads' weight budget (cfddem.weight_budget: what the walls carry, the momentum
@@ -15,7 +16,7 @@ t >= --from:
     volume over the slot's cross-section and its core's solids fraction) is that height
     within --tolerance (the paper's bed: 0.085 m).
     cohesiveBubbling.py <case> [--from 0.3] [--tolerance 0.05] [--min-bubbly 0.5]
-                               [--blocks 10] [--settled-height <m>] [--tag _name]
+                               [--blocks N] [--settled-height <m>] [--tag _name]
 """
 import argparse
 import os
@@ -41,7 +42,7 @@ def main():
     ap.add_argument("--from", dest="t_from", type=float, default=0.3)
     ap.add_argument("--tolerance", type=float, default=0.05)
     ap.add_argument("--min-bubbly", type=float, default=0.5)
-    ap.add_argument("--blocks", type=int, default=10)
+    ap.add_argument("--blocks", type=int, default=None)
     ap.add_argument("--settled-height", type=float, default=None)
     ap.add_argument("--tag", default="")
     args = ap.parse_args()
@@ -63,10 +64,14 @@ def main():
     per_frame = np.mean([len(f.bubbles) for f in frames])
 
     _, centre, walls = particle_series(run, args.t_from)
-    if len(centre) < 2 * args.blocks:
+    blocks = args.blocks if args.blocks is not None else max(3, min(10, len(centre) // 2))
+    if len(centre) < 2 * blocks:
         validation.fail(f"{args.case}: {len(centre)} particle snapshots after t = {args.t_from} s;"
-                        f" at least {2 * args.blocks} are needed for {args.blocks} blocks")
-    (up, up_ci), (down, down_ci) = block_mean(centre, args.blocks), block_mean(walls, args.blocks)
+                        f" at least {2 * blocks} are needed for {blocks} blocks")
+    if args.blocks is None and blocks < 10:
+        print(f"# V8{args.tag}: {len(centre)} particle snapshots after t = {args.t_from} s, so"
+              f" {blocks} blocks for the CIs, not 10")
+    (up, up_ci), (down, down_ci) = block_mean(centre, blocks), block_mean(walls, blocks)
 
     drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(run, args.t_from)
