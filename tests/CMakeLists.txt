@@ -219,16 +219,18 @@ set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
 # to the cut subdomains (subdomain_cuts) with their contact histories
 foreach(np 1 2 4)
   add_test(NAME case.restart_equals_continuous_np${np}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart ${CMAKE_CURRENT_BINARY_DIR}/cases/restart_np${np} ${np})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart ${CMAKE_CURRENT_BINARY_DIR}/cases/restart_np${np} ${np}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
   # ranks beyond the cores' count run 6x slower beside another test (746 s against 117 s
   # for np 4 on 2 cores): a test of N ranks takes N cores of ctest -j; COST starts the
-  # longest first on a clean clone (no CTestCostData yet)
+  # longest first on a clean clone (no CTestCostData yet); the ci run's settled bed saves
+  # settling one
   set(cores ${np})
   if(cores GREATER 2)
     set(cores 2)
   endif()
   set_tests_properties(case.restart_equals_continuous_np${np} PROPERTIES TIMEOUT 900
-                       PROCESSORS ${cores} COST 300)
+                       PROCESSORS ${cores} COST 300 FIXTURES_REQUIRED ciRun)
 endforeach()
 # Allrun -resume on other ranks: a 2-rank run goes on serially, and on 2 ranks split in bands
 # instead of columns (the gas joined and split anew, the DEM given the new grid)
@@ -249,8 +251,10 @@ add_test(NAME case.wall_hamaker_options
 set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
 # Allrun -start fluidized: cohesion switched on during the run (couplingProperties demCommands)
 add_test(NAME case.fluidized_start_switches_cohesion_on
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart)
-set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES TIMEOUT 600 COST 100)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES FIXTURES_REQUIRED ciRun
+                     TIMEOUT 600 COST 100)
 # Allrun -ramp: the gas speed rises from 0 to U_g; the HDF5 records it, the packed bed's
 # pressure drop follows it, a resumed run goes on up the same ramp
 add_test(NAME case.gas_ramp
