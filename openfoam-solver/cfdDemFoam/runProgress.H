@@ -12,7 +12,8 @@ Description
         Progress: t = 0.25 s of 1 s (25.0 %), ETA 00:03:10 | wall 63 s:
         DEM 41 s (65 %), coupling 9 s (14 %), CFD 13 s (21 %)
     The master's clock decides when a line is due, for every rank, since the
-    report gathers from all of them.
+    report gathers from all of them; it is asked every dueCheckSteps steps
+    only, which spares the ranks a collective each step.
 
 \*---------------------------------------------------------------------------*/
 
@@ -35,6 +36,8 @@ class runProgress
     const clock::time_point wallStart_;
     const Foam::scalar interval_;
     Foam::scalar lastReport_ = 0;
+    Foam::label dueCalls_ = 0;
+    static constexpr Foam::label dueCheckSteps = 10;
     clock::time_point cfdStart_;
     Foam::scalar cfd_ = 0;
     Foam::label steps_ = 0;
@@ -73,7 +76,7 @@ public:
     //  every rank)
     bool due()
     {
-        if (interval_ <= 0)
+        if (interval_ <= 0 || ++dueCalls_ % dueCheckSteps != 0)
         {
             return false;
         }
