@@ -71,7 +71,8 @@ def plot(runs, labels, series, at, z_max, path):
 
     n, m = len(runs), len(at)
     fig = plt.figure(figsize=(3.0 * 3 + 0.9 * m, 3.4 + 3.6 * n))
-    grid = fig.add_gridspec(1 + n, 2 + m, width_ratios=[3.2, 3.2] + [0.9] * m,
+    # the colour bar has a column of its own, so that the last snapshot is as tall as the others
+    grid = fig.add_gridspec(1 + n, 3 + m, width_ratios=[3.2, 3.2] + [0.9] * m + [0.12],
                             height_ratios=[1.0] + [1.2] * n)
     ax_dp = fig.add_subplot(grid[0, 0])
     ax_z = fig.add_subplot(grid[0, 1])
@@ -88,7 +89,7 @@ def plot(runs, labels, series, at, z_max, path):
     ax_v.set_ylabel("beads' mean speed (m/s)")
     for ax in (ax_dp, ax_z, ax_v):
         ax.set_xlabel("t (s)")
-        ax.legend(fontsize=7)
+    ax_v.legend(fontsize=7)   # the same runs in all three
     style = dict(vmin=0.35, vmax=1.0, cmap="viridis", origin="lower")
     t_end = max(float(run.snapshot_time[-1]) for run in runs)
     for row, (run, label) in enumerate(zip(runs, labels), start=1):
@@ -113,7 +114,7 @@ def plot(runs, labels, series, at, z_max, path):
             ax.tick_params(labelsize=6)
             if col:
                 ax.set_yticklabels([])
-        fig.colorbar(image, ax=ax, fraction=0.3, label="gas voidage")
+        fig.colorbar(image, cax=fig.add_subplot(grid[row, 2 + m]), label="gas voidage")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
