@@ -77,6 +77,35 @@ def particle_series(run, start_time):
     return speed, centre, walls
 
 
+def velocity_across_width(run, start_time, strips=7, window=0.1):
+    """The beads' mean vertical velocity in `strips` strips of equal width, wall to wall (the
+    beads in the bed: below the height of BED_SHARE of them), over windows of `window` s from
+    start_time: [(window start, window end, [mean per strip])], NaN for an empty strip.
+    A circulation cell shows as opposite signs across the width within a window; a bed that
+    moves up and down as a whole (slugs) as one sign across the width that changes from
+    window to window."""
+    edges = np.linspace(0.0, run.width, strips + 1)
+    sums = {}
+    for k, time in enumerate(run.snapshot_time):
+        if time < start_time or not run.has_particles(k):
+            continue
+        p = run.particles(k)
+        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
+        strip = np.clip(np.searchsorted(edges, p.position[in_bed, 0], side="right") - 1, 0, strips - 1)
+        total, count = sums.setdefault(int(np.floor((time - start_time) / window + 1e-9)),
+                                       (np.zeros(strips), np.zeros(strips)))
+        total += np.bincount(strip, weights=p.velocity[in_bed, 2], minlength=strips)
+        count += np.bincount(strip, minlength=strips)
+    return [(start_time + w * window, start_time + (w + 1) * window,
+             [float(t / c) if c else float("nan") for t, c in zip(*sums[w])]) for w in sorted(sums)]
+
+
+def circulates(strip_means):
+    """Whether one window's strips (velocity_across_width) show the paper's circulation:
+    the middle strip rising and both wall strips falling."""
+    return strip_means[len(strip_means) // 2] > 0 and strip_means[0] < 0 and strip_means[-1] < 0
+
+
 def run_trends(run, summary, start_time, blocks=BLOCKS):
     """The trend quantities of one run: a dict of (value, CI half-width) pairs, the event
     ratio with its bounds, and the bands of A3 and A4 from its analysis summary."""

@@ -12,7 +12,8 @@ from scipy import stats
 
 import synthetic
 from cfddem.run import load_run
-from cfddem.trends import block_mean, markdown_trends, ratio_interval, run_trends
+from cfddem.trends import (block_mean, circulates, markdown_trends, ratio_interval, run_trends,
+                           velocity_across_width)
 
 
 class BlockMean(unittest.TestCase):
@@ -82,6 +83,28 @@ class RunTrends(unittest.TestCase):
         frames = [t for t in self.loaded.snapshot_time if t >= 0.2]
         drift = 0.01 * np.mean([round(t / 0.01) for t in frames])
         self.assertAlmostEqual(late["centre_vertical_velocity"][0], -0.4 / np.pi + drift, delta=0.02)
+
+    def test_velocity_across_width(self):
+        # the synthetic beads: u_z = 0.2 cos(2 pi x / W) + 0.01 k at snapshot k, so a strip's
+        # mean is 0.2 times cos's mean over it plus the window's mean drift
+        strips, window = 7, 0.05
+        windows = velocity_across_width(self.loaded, 0.0, strips, window)
+        times = np.asarray(self.loaded.snapshot_time)
+        self.assertEqual(len(windows), int(np.floor(times[-1] / window + 1e-9)) + 1)
+        edges = np.linspace(0.0, 2 * np.pi, strips + 1)
+        cos_mean = (np.sin(edges[1:]) - np.sin(edges[:-1])) / (edges[1] - edges[0])
+        for start, end, means in windows:
+            inside = [k for k, t in enumerate(times) if start - 1e-9 <= t < end - 1e-9]
+            expected = 0.2 * cos_mean + 0.01 * np.mean(inside)
+            # about 60 beads a strip a snapshot at random x: a few mm/s of sampling noise
+            np.testing.assert_allclose(means, expected, atol=0.01)
+            # less the drift, the synthetic cell turns the other way (up at the walls, down
+            # in the middle); reversed, it is the paper's
+            cell = np.asarray(means) - 0.01 * np.mean(inside)
+            self.assertFalse(circulates(cell))
+            self.assertTrue(circulates(-cell))
+        self.assertFalse(circulates([0.1] * strips))     # a bed rising as a whole
+        self.assertFalse(circulates([-0.1] * strips))    # and falling
 
     def test_markdown(self):
         table = markdown_trends([("SB20", self.trends)])

@@ -32,7 +32,7 @@ import validation  # noqa: E402
 from cfddem.bed_height import settled_height  # noqa: E402
 from cfddem.bubbles import detect_frames  # noqa: E402
 from cfddem.run import load_run  # noqa: E402
-from cfddem.trends import block_mean, particle_series  # noqa: E402
+from cfddem.trends import block_mean, circulates, particle_series, velocity_across_width  # noqa: E402
 from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
 
 
@@ -82,6 +82,13 @@ def main():
           f"{up:+.4f} +- {up_ci:.4f} m/s, walls {down:+.4f} +- {down_ci:.4f} m/s "
           f"({len(centre)} snapshots); pressure drop {drop:.1f} Pa = {drop / weight:.3f} W "
           f"({weight:.1f} Pa)")
+    # why the circulation checks pass or fail: the sign of u_z across the width, window by window
+    windows = velocity_across_width(run, args.t_from)
+    for start, end, means in windows:
+        print(f"# V8{args.tag} beads' u_z across the width, {start:.2f}-{end:.2f} s, {len(means)} strips "
+              f"wall to wall (mm/s): " + " ".join(f"{1e3 * m:+.0f}" for m in means))
+    print(f"# V8{args.tag} windows with the middle strip rising and both wall strips falling: "
+          f"{sum(circulates(m) for _, _, m in windows)} of {len(windows)}")
     validation.report(f"V8_bubbles{args.tag}", bubbly, args.min_bubbly, 0.0,
                       rel_error=max(0.0, 1.0 - bubbly / args.min_bubbly))
     validation.report(f"V8_rise_in_centre{args.tag}", up - up_ci, 0.0, 0.0,
