@@ -58,18 +58,23 @@ def emulsion_voidage_series(run, start_time):
     return series
 
 
+def bed_snapshots(run, start_time):
+    """(time, particles, mask of the beads in the bed: below the height of BED_SHARE of them)
+    for each particle snapshot from start_time."""
+    for k, time in enumerate(run.snapshot_time):
+        if time >= start_time and run.has_particles(k):
+            p = run.particles(k)
+            yield time, p, p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
+
+
 def particle_series(run, start_time):
     """Per particle snapshot from start_time: (mean particle speed, mean vertical velocity
     of the beads in the bed in the centre (the middle half of the width), the same at the
     walls (the outer quarters)); the bed: the beads below the height of BED_SHARE of them."""
     width = run.width
     speed, centre, walls = [], [], []
-    for k, time in enumerate(run.snapshot_time):
-        if time < start_time or not run.has_particles(k):
-            continue
-        p = run.particles(k)
+    for _, p, in_bed in bed_snapshots(run, start_time):
         speed.append(float(np.mean(np.linalg.norm(p.velocity, axis=1))))
-        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
         middle = np.abs(p.position[:, 0] - 0.5 * width) < 0.25 * width
         uz = p.velocity[:, 2]
         centre.append(float(np.mean(uz[in_bed & middle])))
@@ -86,11 +91,7 @@ def velocity_across_width(run, start_time, strips=7, window=0.1):
     window to window."""
     edges = np.linspace(0.0, run.width, strips + 1)
     sums = {}
-    for k, time in enumerate(run.snapshot_time):
-        if time < start_time or not run.has_particles(k):
-            continue
-        p = run.particles(k)
-        in_bed = p.position[:, 2] <= np.quantile(p.position[:, 2], BED_SHARE)
+    for time, p, in_bed in bed_snapshots(run, start_time):
         strip = np.clip(np.searchsorted(edges, p.position[in_bed, 0], side="right") - 1, 0, strips - 1)
         total, count = sums.setdefault(int(np.floor((time - start_time) / window + 1e-9)),
                                        (np.zeros(strips), np.zeros(strips)))
