@@ -19,6 +19,22 @@ gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 add_executable(reference validation/reference.cpp)
 target_include_directories(reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
 
+# The documentation cannot drift: every relative link and image of README and docs/ exists;
+# every option of Allrun, Allstudy and Allwallmap -help is in docs/user-guide.md's tables
+# and every option there is accepted by its script
+add_test(NAME docs.links_exist
+         COMMAND /usr/bin/python3 -m unittest -v test_docs.Links
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+add_test(NAME docs.options_in_usage_and_guide
+         COMMAND /usr/bin/python3 -m unittest -v test_docs.Options
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+# docs/mainJobFigures writes the main job's figures into README's block from its output
+add_test(NAME docs.main_job_figures_from_the_job
+         COMMAND /usr/bin/python3 -m unittest -v test_main_job_figures
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+set_tests_properties(docs.links_exist docs.options_in_usage_and_guide docs.main_job_figures_from_the_job PROPERTIES
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/../postprocessing;PYTHONDONTWRITEBYTECODE=1")
+
 # The validations' readers of the solver's function-object tables, over a resumed run's folders
 add_test(NAME validation.function_object_tables_over_restarts
          COMMAND /usr/bin/python3 -m unittest -v test_validation
@@ -72,11 +88,46 @@ foreach(material
 endforeach()
 set(BED_MATERIAL ${CASES}/bubblingBed/DEM/material.in)
 liggghts_test(oblique_impact_tangential_rebound oblique_impact.in --var material ${BED_MATERIAL})
-# the Coulomb limit uses the contact normal force, not that minus the cohesion (and the
-# control: with cohesion vdw's tangential_reduce on, the same bead slides)
-liggghts_test(coulomb_limit_holds_below_mu_contact_force coulomb_limit.in --var material ${BED_MATERIAL} --var ratio 0.99)
-liggghts_test(coulomb_limit_slides_above_mu_contact_force coulomb_limit.in --var material ${BED_MATERIAL} --var ratio 1.01)
-liggghts_test(coulomb_limit_control_tangential_reduce coulomb_limit.in --var material ${BED_MATERIAL} --var control 1)
+# SPEC section 2, Contact-scale readings: the Coulomb limit of each reading (-frictionLimit
+# contact: mu x the contact force; net: mu x max(contact force - pull, 0)) against its
+# analytic sliding threshold, on the floor (net force m g) and under a cohesive ceiling
+# (net force -m g: the net reading holds nothing there); the control: the net reading slides
+# under the contact reading's hold
+foreach(run
+    "coulomb_limit_holds_below_mu_contact_force|--var ratio 0.99"
+    "coulomb_limit_slides_above_mu_contact_force|--var ratio 1.01"
+    "coulomb_limit_holds_below_mu_contact_force_hanging|--var ratio 0.99 --var wall 1"
+    "coulomb_limit_slides_above_mu_contact_force_hanging|--var ratio 1.01 --var wall 1"
+    "coulomb_limit_holds_below_mu_net_force|--var ratio 0.99 --var net 1"
+    "coulomb_limit_slides_above_mu_net_force|--var ratio 1.01 --var net 1"
+    "coulomb_limit_net_force_in_tension_holds_nothing|--var ratio 0.5 --var net 1 --var wall 1"
+    "coulomb_limit_control_net_force|--var control 1")
+  string(REPLACE "|" ";" parts "${run}")
+  list(GET parts 0 name)
+  list(GET parts 1 vars)
+  separate_arguments(vars)
+  liggghts_test(${name} coulomb_limit.in --var material ${BED_MATERIAL} ${vars})
+endforeach()
+# two beads collide head on: they stick below the analytic capture speed and part above it
+# (contact_law.capture_speed), with the paper's cohesion (CSB30, CSB45) and with
+# stiffness-consistent cohesion (-kReal 1e4: the force x sqrt(1000 / 1e4))
+foreach(run "CSB30|3.6e-19|0" "CSB45|9.7e-19|0" "CSB30_kReal1e4|3.6e-19|1e4")
+  string(REPLACE "|" ";" parts "${run}")
+  list(GET parts 0 name)
+  list(GET parts 1 H)
+  list(GET parts 2 kReal)
+  set(speed "capture_speed(e=0.9,kn=1000,d=580e-6,rho=1556,H=${H},hmin=4e-10,hcut=2e-8,kreal=${kReal})")
+  foreach(ratio 0.95 1.05)
+    liggghts_test(capture_${name}_ratio_${ratio} capture.in --var material ${BED_MATERIAL}
+                  --var H ${H} --var kReal ${kReal} --var speed ${speed} --var ratio ${ratio})
+  endforeach()
+endforeach()
+# a stiffer contact (-kn): restitution 0.9 for every pair at 4 000 N/m, and DEM steps that
+# divide the CFD step and resolve a contact as the paper's do
+liggghts_test(restitution_every_wall_kind_kn4000 restitution.in --var material ${BED_MATERIAL} --var kn 4000)
+foreach(kn 1000 2000 4000 16000)
+  liggghts_test(contact_stiffness_steps_kn${kn} contact_stiffness.in --var material ${BED_MATERIAL} --var kn ${kn})
+endforeach()
 
 # np = 2 gives the serial forces and trajectories (to round-off)
 liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12)
@@ -118,6 +169,8 @@ foreach(bad
     "zero_min_separation|minSeparationDistance is 0"
     "max_below_min|maxSeparationDistance is 1e-10"
     "zero_weight_fraction|cutoffWeightFraction is 0"
+    "zero_real_stiffness|realNormalStiffness is 0"
+    "real_stiffness_without_kn|realNormalStiffness scales the cohesion by sqrt.k_n / k_real. of a linear spring"
     "no_gravity|no 'fix gravity'")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 case)
@@ -254,27 +307,28 @@ set_tests_properties(case.dpmfoam_converts_and_compares PROPERTIES FIXTURES_REQU
 add_test(NAME case.wall_hamaker_options
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/wallOptions ${CMAKE_CURRENT_BINARY_DIR}/cases/wallOptions)
 set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
+# a case test that runs on the ci run's settled bed (the ciRun fixture: case.bubblingBed_ci_end_to_end)
+#   ci_case_test(<name> <script in tests/cases> <cost>): case.<name>, in build/tests/cases/<script>
+function(ci_case_test name script cost)
+  add_test(NAME case.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/${script} ${CMAKE_CURRENT_BINARY_DIR}/cases/${script}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
+  set_tests_properties(case.${name} PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST ${cost})
+endfunction()
 # Allrun -start fluidized: cohesion switched on during the run (couplingProperties demCommands)
-add_test(NAME case.fluidized_start_switches_cohesion_on
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fluidizedStart ${CMAKE_CURRENT_BINARY_DIR}/cases/fluidizedStart
-                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
-set_tests_properties(case.fluidized_start_switches_cohesion_on PROPERTIES FIXTURES_REQUIRED ciRun
-                     TIMEOUT 600 COST 100)
+ci_case_test(fluidized_start_switches_cohesion_on fluidizedStart 100)
 # Allrun -ramp: the gas speed rises from 0 to U_g; the HDF5 records it, the packed bed's
 # pressure drop follows it, a resumed run goes on up the same ramp
-add_test(NAME case.gas_ramp
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/gasRamp ${CMAKE_CURRENT_BINARY_DIR}/cases/gasRamp
-                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 # the ci run's settled bed (the same 25 layers x 6 cells) saves settling one
-set_tests_properties(case.gas_ramp PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 60)
+ci_case_test(gas_ramp gasRamp 60)
 # cfdDemFoam's progress lines between writes (controlDict progressInterval), on 2 ranks
-add_test(NAME case.progress_lines
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/progressLines ${CMAKE_CURRENT_BINARY_DIR}/cases/progressLines
-                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
-set_tests_properties(case.progress_lines PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 40)
+ci_case_test(progress_lines progressLines 40)
 # Allrun -muSlot, -muWall: each kind of wall's friction reaches the DEM and the HDF5 file;
 # frictionless slot faces hold nothing
-add_test(NAME case.wall_friction
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/wallFriction ${CMAKE_CURRENT_BINARY_DIR}/cases/wallFriction
-                 ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
-set_tests_properties(case.wall_friction PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600 COST 40)
+ci_case_test(wall_friction wallFriction 40)
+# the cluster recipe etc/slurm/cfdDemJob with a fake sbatch and squeue: a run stopped before
+# its wall-time limit goes on in the job it queues and ends as a continuous run does
+ci_case_test(cluster_job_resubmits clusterJob 40)
+# Allrun -kn, -frictionLimit, -kReal (SPEC section 2, Contact-scale readings) reach the DEM,
+# Allrun's and the DEM's output and the HDF5 parameters; the default run records the paper's
+ci_case_test(contact_readings contactReadings 40)

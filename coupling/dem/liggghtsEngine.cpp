@@ -10,6 +10,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
+#include "variable.h"
 
 #include <unistd.h>
 
@@ -214,6 +215,21 @@ double DemEngine::pairProperty(const std::string& name, int typeI, int typeJ, do
         || typeJ > property->size_array_cols)
         return fallback;
     return property->compute_array(typeI - 1, typeJ - 1);
+}
+
+double DemEngine::scalarProperty(const std::string& name, double fallback) const
+{
+    auto* property = static_cast<LAMMPS_NS::FixPropertyGlobal*>(impl_->lmp->modify->find_fix_property(
+        name.c_str(), "property/global", "scalar", 0, 0, "cfd coupling", false));
+    return property ? property->compute_scalar() : fallback;
+}
+
+std::string DemEngine::variable(const std::string& name, const std::string& fallback) const
+{
+    std::vector<char> key(name.begin(), name.end());
+    key.push_back('\0');
+    const char* value = impl_->lmp->input->variable->retrieve(key.data());
+    return value ? std::string(value) : fallback;
 }
 
 std::vector<DemEngine::WallForce> DemEngine::wallForces() const

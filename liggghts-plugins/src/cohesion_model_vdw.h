@@ -19,6 +19,26 @@
                                (needs fix gravity)
         maxSeparationDistance  scalar  m, optional: the cut-off gap instead
                                of the weight criterion
+        realNormalStiffness    scalar  N/m, optional: stiffness-consistent
+                               cohesion (SPEC section 2, Contact-scale readings;
+                               Kobayashi et al. 2013). A soft linear spring k_n
+                               holding a contact at F stores F^2 / (2 k_n), far more
+                               than the real, stiff contact k_real does, so soft beds
+                               stick too easily. The law of each pair is scaled by
+                               sqrt(k_n / k_real), k_n that pair's `kn` (normal model
+                               hooke/stiffness), so that a contact held by F_max
+                               stores the energy of the real one; the cut-off then
+                               follows the scaled force. Printed per pair at setup.
+
+    Setting (after `cohesion vdw`):
+        tangential_reduce on|off   off (default): the Coulomb limit is mu times the
+                               contact (spring + dashpot) force, which this model
+                               leaves alone (SPEC section 2, Table 1's reading).
+                               on: mu times the net normal force, max(F_contact -
+                               F_vdw, 0). LIGGGHTS' own cohesion models take
+                               |F_contact - F_vdw|, which gives a contact pulled
+                               apart (net tension) a friction it does not have;
+                               here such a contact slides freely.
 
     The force acts before contact, so the model implements surfacesClose
     and enlarges the neighbor contact distance (neigh_modify
@@ -42,10 +62,12 @@ COHESION_MODEL(COHESION_VDW,vdw,9)
 #include "modify.h"
 #include "neighbor.h"
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "cfddem/vanDerWaals.h"
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace LIGGGHTS {
@@ -65,6 +87,7 @@ namespace ContactModels {
       maxSeparation(-1.0),
       gravity(0.0),
       maxHamaker(0.0),
+      realStiffness(0.0),
       tangentialReduce_(false)
     {}
 
@@ -87,6 +110,8 @@ namespace ContactModels {
       // LIGGGHTS reads the pairs of the types in use (particles and walls).
       typeStride = registry.max_type() + 1;
       laws.assign(typeStride * typeStride, cfddem::vdw::HamakerLaw());
+      const std::vector<double> scales = stiffnessScales();
+      reportStiffnessScales(scales);
       bool anyCohesion = false;
       for (int i = 1; i < typeStride; i++)
         for (int j = 1; j < typeStride; j++)
@@ -94,7 +119,7 @@ namespace ContactModels {
           const double H = hamaker[i][j];
           if (!std::isfinite(H) || H < 0.0)
             fail("hamakerConstant", H, "a finite value >= 0 (J)", i, j);
-          laws[i * typeStride + j] = cfddem::vdw::HamakerLaw(H, minSeparation);
+          laws[i * typeStride + j] = cfddem::vdw::HamakerLaw(H * scales[i * typeStride + j], minSeparation);
           anyCohesion = anyCohesion || H > 0.0;
         }
 
@@ -127,6 +152,58 @@ namespace ContactModels {
         error->cg(FLERR, "cohesion model vdw");
     }
 
+    // Stiffness-consistent cohesion (realNormalStiffness): the scale sqrt(k_n / k_real) of
+    // each pair's law, from the normal model's kn; 1 everywhere when not asked for.
+    std::vector<double> stiffnessScales()
+    {
+      std::vector<double> scales(typeStride * typeStride, 1.0);
+      if (!readOptionalScalar("realNormalStiffness", realStiffness)) return scales;
+      if (!std::isfinite(realStiffness) || realStiffness <= 0.0)
+        fail("realNormalStiffness", realStiffness, "a finite value > 0 (N/m)");
+      FixPropertyGlobal * kn = static_cast<FixPropertyGlobal *>(
+          modify->find_fix_property("kn", "property/global", "peratomtypepair", 0, 0, "cohesion_model vdw", false));
+      if (!kn)
+        error->all(FLERR, "cohesion model vdw: realNormalStiffness scales the cohesion by sqrt(k_n / k_real) of a "
+                          "linear spring, but the input has no 'fix property/global kn peratomtypepair' (normal "
+                          "model hooke/stiffness)");
+      for (int i = 1; i < typeStride; i++)
+        for (int j = 1; j < typeStride; j++)
+        {
+          const double k = (i <= kn->size_array_rows && j <= kn->size_array_cols) ? kn->compute_array(i - 1, j - 1) : 0.0;
+          if (!(k > 0.0))
+            fail("kn (realNormalStiffness needs it)", k, "a finite value > 0 (N/m)", i, j);
+          scales[i * typeStride + j] = std::sqrt(k / realStiffness);
+        }
+      return scales;
+    }
+
+    // The scaled laws at setup, on screen and in the log: k_n, the scale and H. The pair
+    // style and every wall fix hold a model of their own and set up at every run, so a
+    // report the same as the last one is not printed again.
+    void reportStiffnessScales(const std::vector<double> & scales) const
+    {
+      if (realStiffness <= 0.0 || comm->me != 0) return;
+      std::string report;
+      for (int i = 1; i < typeStride; i++)
+        for (int j = i; j < typeStride; j++)
+        {
+          const double H = hamaker[i][j];
+          if (!(H > 0.0)) continue;
+          const double s = scales[i * typeStride + j];
+          char line[400];
+          snprintf(line, sizeof(line),
+                   "cohesion vdw: stiffness-consistent cohesion, atom types %d %d: k_n %g N/m, k_real %g N/m: "
+                   "the force scaled by sqrt(k_n / k_real) = %.4g, H %g J acts as %.4g J\n",
+                   i, j, s * s * realStiffness, realStiffness, s, H, H * s);
+          report += line;
+        }
+      static std::string lastReport;
+      if (report == lastReport) return;
+      lastReport = report;
+      if (screen) fputs(report.c_str(), screen);
+      if (logfile) fputs(report.c_str(), logfile);
+    }
+
     inline void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
     inline void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -144,7 +221,8 @@ namespace ContactModels {
       if (!keeps(law, effRadius, 0.0, sidata)) return;
       const double Fn = law.maxForce(effRadius);
 
-      if (tangentialReduce_) sidata.Fn -= Fn;
+      // the net normal force, never a negative limit (see tangential_reduce above)
+      if (tangentialReduce_) sidata.Fn = std::max(sidata.Fn - Fn, 0.0);
       if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
       apply(sidata, sidata.en, Fn, i_forces, j_forces);
     }
@@ -334,7 +412,8 @@ namespace ContactModels {
     double cutoffWeightFraction;
     double maxSeparation;        // < 0: weight criterion
     double gravity;              // |g| of fix gravity (weight criterion only)
-    double maxHamaker;
+    double maxHamaker;           // of the laws in use (scaled)
+    double realStiffness;        // N/m, realNormalStiffness; 0: not given
     bool tangentialReduce_;
   };
 

@@ -31,9 +31,13 @@ Usage
 #include "demCloud.H"
 #include "runOutput.H"
 #include "runProgress.H"
+#include "stopSignal.H"
 
 int main(int argc, char *argv[])
 {
+    // first: a stop request (SIGUSR1) during the set-up must not end the process
+    stopSignal stop;
+
     argList::addNote
     (
         "Volume-averaged gas coupled to LIGGGHTS particles (CFD-DEM)"
@@ -60,6 +64,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        stop.check(runTime);
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;

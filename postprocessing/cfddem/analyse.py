@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import bubbles as bubble_analysis
+from .bed_surface import bed_surface, mark_bands, probe_in_bed
 from .frequency import dominant_frequency
 from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
@@ -25,6 +26,10 @@ UNITS = {
     "run.superficial_velocity_from": "s (the inlet at superficial_velocity since)",
     "run.hamaker_slot": "J (beads-slot faces)", "run.hamaker_wall": "J (beads-side walls and distributor)",
     "run.friction_slot": "- (beads-slot faces)", "run.friction_wall": "- (beads-side walls and distributor)",
+    "run.normal_stiffness": "N/m (beads; null: not recorded)",
+    "run.friction_limit": "contact | net (the Coulomb limit's normal force; null: not recorded)",
+    "run.real_stiffness": "N/m (stiffness-consistent cohesion's k_real; null: off)",
+    "run.bond_number_effective": "- (bond_number x sqrt(normal_stiffness / real_stiffness))",
     "run.particle_diameter": "m", "run.particle_density": "kg/m^3",
     "run.distributor_height": "m (mesh z of the plate; heights below are above it)",
     "run.band_scale": "- (A3/A4 bands = the paper's x this; a reduced bed's analysisScale)",
@@ -33,7 +38,12 @@ UNITS = {
     "run.start_time": "s", "run.end_time": "s",
     "voidage_pdf.bin_centres": "-", "voidage_pdf.density": "1 (per unit voidage)",
     "voidage_pdf.emulsion_peak_voidage": "-", "voidage_pdf.bubble_peak_voidage": "-",
-    "voidage_pdf.emulsion_voidage": "-",
+    "voidage_pdf.emulsion_voidage": "- (null where the probe lies above the bed: bed_surface)",
+    "voidage_pdf.probe_in_bed": "- (the probe under the bed's surface in at least half the snapshots)",
+    "bed_surface.mean/min/max": "m above the distributor (the top of the highest row of mean voidage <= 0.95)",
+    "bed_surface.probe_height": "m above the distributor",
+    "bed_surface.probe_below_fraction": "- (of the analysed gas snapshots)",
+    "bubble_diameter.bands[].inside_bed": "- (the band's centre under the mean surface)",
     "solid_velocity.x": "m (cell centres, from the left wall)",
     "solid_velocity.z": "m (cell centres, above the distributor)",
     "solid_velocity.ux": "m/s ([row][column]; null: no particle)", "solid_velocity.uz": "m/s",
@@ -73,6 +83,7 @@ class Analysis:
     spectrum: object
     pressure_mean: float
     budget: dict
+    surface: dict
 
     def run_summary(self):
         run = self.run
@@ -86,6 +97,10 @@ class Analysis:
                 "superficial_velocity": run.superficial_velocity,
                 "superficial_velocity_from": run.superficial_velocity_from,
                 "bond_number": run.bond,
+                "normal_stiffness": run.normal_stiffness,
+                "friction_limit": run.friction_limit,
+                "real_stiffness": run.real_stiffness,
+                "bond_number_effective": run.bond_effective,
                 "particle_diameter": run.parameters.get("particleDiameter"),
                 "particle_density": run.parameters.get("particleDensity"),
                 "distributor_height": run.distributor_height,
@@ -104,14 +119,15 @@ class Analysis:
     def summary(self):
         return {"format": FORMAT,
                 "run": self.run_summary(),
-                "voidage_pdf": self.pdf.summary(),
+                "voidage_pdf": dict(self.pdf.summary(), probe_in_bed=probe_in_bed(self.surface)),
+                "bed_surface": self.surface,
                 "solid_velocity": self.velocity.summary(),
                 "bubble_diameter": {"voidage_threshold": bubble_analysis.BUBBLE_VOIDAGE,
                                     "n_frames": len(self.frames),
                                     "n_bubbles": int(len(self.tables.diameter)),
-                                    "bands": self.diameter_bands},
+                                    "bands": mark_bands(self.diameter_bands, self.surface)},
                 "bubble_rise_velocity": {"n_links": int(len(self.tables.rise_velocity)),
-                                         "bands": self.rise_bands},
+                                         "bands": mark_bands(self.rise_bands, self.surface)},
                 "bubble_events": self.events,
                 "pressure_drop": dict(mean=self.pressure_mean, over_weight=self.pressure_over_weight(),
                                       **self.spectrum.summary()),
@@ -125,7 +141,11 @@ def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
     and of the gas and particle snapshots (the start-up); ``window`` is A2's averaging
     window, the last ``window`` seconds after ``start_time``."""
     in_series = run.series_time >= start_time
+    surface = bed_surface(run, start_time)
     pdf = analyse_voidage_pdf(run.probe_voidage[in_series])
+    if not probe_in_bed(surface):
+        # above the bed the probe sees bubbles, splash and freeboard: no emulsion to report
+        pdf.emulsion_peak = None
     velocity = analyse_solid_velocity(run, window, start_time)
     frames = bubble_analysis.detect_frames(run, start_time)
     tables = bubble_analysis.track(frames, max_match_distance)
@@ -135,7 +155,7 @@ def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
                     bubble_analysis.diameter_statistics(tables, run.band_scale),
                     bubble_analysis.rise_statistics(tables, run.band_scale),
                     bubble_analysis.event_statistics(tables), spectrum, pressure_mean,
-                    weight_budget(run, start_time))
+                    weight_budget(run, start_time), surface)
 
 
 def write_json(data, path):
@@ -155,6 +175,15 @@ def write_json(data, path):
         f.write("\n")
 
 
+def emulsion_words(pdf):
+    """A1's emulsion peak in words, saying why where there is none."""
+    if not pdf.get("probe_in_bed", True):
+        return "the probe lies above the bed's surface: no emulsion peak there; "
+    if pdf.get("emulsion_peak_voidage") is None:
+        return "no emulsion peak (no maximum below A3's bubble threshold 0.9: the probe sees bubbles); "
+    return f"emulsion peak {pdf['emulsion_peak_voidage']:.3f}, "
+
+
 def human_summary(summary):
     """A few lines for the terminal."""
     def fmt(value, spec=".4g"):
@@ -162,20 +191,31 @@ def human_summary(summary):
     run, pdf, vel = summary["run"], summary["voidage_pdf"], summary["solid_velocity"]
     since = run.get("superficial_velocity_from")
     reached = f" (from t = {since:.4g} s)" if since else ""
+    surface = summary.get("bed_surface") or {}
+
+    def where(band):
+        return "" if band.get("inside_bed", True) is not False else " (above the bed's surface)"
     lines = [f"run: {run['source']}  H = {fmt(run['hamaker_constant'])} J, "
              f"Hwall = {fmt(run.get('hamaker_wall'))} J, Hslot = {fmt(run.get('hamaker_slot'))} J, "
              f"U_g = {fmt(run['superficial_velocity'])} m/s{reached}, Bo = {fmt(run['bond_number'])}, "
              f"friction walls {fmt(run.get('friction_wall'))}, slot faces {fmt(run.get('friction_slot'))}",
-             f"A1 voidage PDF: emulsion peak {fmt(pdf['emulsion_peak_voidage'], '.3f')}, "
-             f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",
+             f"contact: k_n {fmt(run.get('normal_stiffness'))} N/m, friction limit from the "
+             f"{run.get('friction_limit') or '-'} force, stiffness-consistent cohesion "
+             + (f"k_real {fmt(run['real_stiffness'])} N/m (Bo felt {fmt(run.get('bond_number_effective'))})"
+                if run.get("real_stiffness") else "off"),
+             f"bed surface {fmt(surface.get('mean') and 1e3 * surface['mean'], '.1f')} mm above the distributor "
+             f"(mean of {surface.get('n_snapshots', 0)} snapshots; A1's probe at "
+             f"{fmt(surface.get('probe_height') and 1e3 * surface['probe_height'], '.1f')} mm)",
+             "A1 voidage PDF: " + emulsion_words(pdf)
+             + f"bubble peak {fmt(pdf['bubble_peak_voidage'], '.3f')} ({pdf['n_samples']} samples)",
              f"A2 solid velocity: {vel['n_snapshots']} snapshots, mean particle speed "
              f"{fmt(vel['mean_particle_speed'])} m/s"]
     for band in summary["bubble_diameter"]["bands"]:
         lines.append(f"A3 D at {100 * band['centre']:.1f} cm: {fmt(band['mean'])} m "
-                     f"+- {fmt(band['ci95'])} (n = {band['n']})")
+                     f"+- {fmt(band['ci95'])} (n = {band['n']}){where(band)}")
     for band in summary["bubble_rise_velocity"]["bands"]:
         lines.append(f"A4 rise velocity at {100 * band['centre']:.1f} cm: {fmt(band['mean'])} m/s "
-                     f"+- {fmt(band['ci95'])} (n = {band['n']})")
+                     f"+- {fmt(band['ci95'])} (n = {band['n']}){where(band)}")
     ev = summary["bubble_events"]
     lines.append(f"A5 coalescences {ev['coalescences']}, break-ups {ev['breakups']} in "
                  f"{fmt(ev['tracked_time'])} s, ratio {fmt(ev['frequency_ratio'])}")

@@ -187,6 +187,38 @@ class Run:
         return _friction_or_none(self.parameters.get("frictionWall"))
 
     @property
+    def normal_stiffness(self):
+        """The beads' normal contact stiffness k_n (N/m; Allrun -kn; None: an older file or
+        an input without a linear spring)."""
+        value = _float_or_none(self.parameters.get("normalStiffness"))
+        return None if value is None or value <= 0 else value
+
+    @property
+    def friction_limit(self):
+        """The Coulomb limit's normal force (Allrun -frictionLimit): "contact" (the spring +
+        dashpot force, the paper's literal reading) or "net" (that minus the van der Waals
+        pull); None in files written before it was kept."""
+        value = self.parameters.get("frictionLimit")
+        if isinstance(value, bytes):
+            value = value.decode()
+        return None if value is None else str(value)
+
+    @property
+    def real_stiffness(self):
+        """k_real of stiffness-consistent cohesion (N/m; Allrun -kReal); None when off or
+        not recorded."""
+        value = _float_or_none(self.parameters.get("realStiffness"))
+        return None if value is None or value <= 0 else value
+
+    @property
+    def cohesion_scale(self):
+        """The factor sqrt(k_n / k_real) on the van der Waals force of stiffness-consistent
+        cohesion (SPEC section 2, Kobayashi et al. 2013); 1 when it is off."""
+        if self.real_stiffness is None or self.normal_stiffness is None:
+            return 1.0
+        return float(np.sqrt(self.normal_stiffness / self.real_stiffness))
+
+    @property
     def superficial_velocity(self):
         return _float_or_none(self.parameters.get("superficialVelocity"))
 
@@ -225,6 +257,13 @@ class Run:
         if h is None or d is None or rho is None:
             return None
         return float(bond_number(h, d, rho))
+
+    @property
+    def bond_effective(self):
+        """The Bond number the beads feel: ``bond`` x ``cohesion_scale`` (equal to ``bond``
+        unless stiffness-consistent cohesion is on)."""
+        bond = self.bond
+        return None if bond is None else bond * self.cohesion_scale
 
     def particles(self, k):
         """The particles of snapshot ``k`` (sorted by id), positions in analysis coordinates."""

@@ -47,8 +47,8 @@ def voidage_density(samples, bins=DEFAULT_BINS):
 
 def locate_peaks(bin_centres, density):
     """(emulsion peak, bubble peak) voidages: of the two most prominent maxima, the lower and the
-    higher one. A single maximum is the emulsion peak if below 0.9 (the bubble threshold of A3),
-    else the bubble peak."""
+    higher one, the lower only if below 0.9 (the bubble threshold of A3). A single maximum is the
+    emulsion peak if below 0.9, else the bubble peak."""
     if not np.any(density > 0):
         return None, None
     # pad so that maxima in the first and last bins count (voidage 1 in bubbles)
@@ -62,7 +62,10 @@ def locate_peaks(bin_centres, density):
         voidage = float(bin_centres[strongest[0]])
         return (voidage, None) if voidage < 0.9 else (None, voidage)
     low, high = sorted(strongest)
-    return float(bin_centres[low]), float(bin_centres[high])
+    # an emulsion is denser than a bubble (A3's threshold): two maxima above it are the
+    # bubbles and the freeboard, with no emulsion between them
+    emulsion = float(bin_centres[low])
+    return (emulsion if emulsion < 0.9 else None), float(bin_centres[high])
 
 
 def analyse_voidage_pdf(samples, bins=DEFAULT_BINS):

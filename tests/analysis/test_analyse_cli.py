@@ -17,7 +17,8 @@ class AnalyseCli(unittest.TestCase):
         synthetic.full_run({"hamakerConstant": 3.6e-19, "superficialVelocity": 0.6,
                             "hamakerWall": 1.8e-19, "hamakerSlot": 2e-20,
                             "frictionWall": 0.3, "frictionSlot": 0.0,
-                            "superficialVelocityFrom": 0.3}).write(
+                            "superficialVelocityFrom": 0.3, "normalStiffness": 4000.0,
+                            "frictionLimit": "net", "realStiffness": 1e5}).write(
             os.path.join(cls.case, "postProcessing", "cfdDem.h5"))
         cls.result = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
                                      cls.case, "--window", "0.5"],
@@ -74,6 +75,21 @@ class AnalyseCli(unittest.TestCase):
         for key in ("run.friction_wall", "run.friction_slot"):
             self.assertIn(key, self.summary()["units"])
         self.assertIn("friction walls 0.3, slot faces 0", self.result.stdout)
+
+    def test_contact_readings(self):
+        # the HDF5 parameters normalStiffness, frictionLimit, realStiffness (Allrun -kn,
+        # -frictionLimit, -kReal) reach analysis.json and the summary, with the Bo the beads
+        # feel: SPEC section 2's 34.87 for CSB30 x sqrt(k_n / k_real) = sqrt(4000 / 1e5) = 0.2
+        run = self.summary()["run"]
+        self.assertEqual(run["normal_stiffness"], 4000.0)
+        self.assertEqual(run["friction_limit"], "net")
+        self.assertEqual(run["real_stiffness"], 1e5)
+        self.assertAlmostEqual(run["bond_number_effective"], 0.2 * 34.87, delta=0.002)
+        for key in ("run.normal_stiffness", "run.friction_limit", "run.real_stiffness",
+                    "run.bond_number_effective"):
+            self.assertIn(key, self.summary()["units"])
+        self.assertIn("contact: k_n 4000 N/m, friction limit from the net force, stiffness-consistent "
+                      "cohesion k_real 1e+05 N/m (Bo felt 6.974)", self.result.stdout)
 
     def test_gas_ramp_reached_late(self):
         # a gas speed ramped up (Allrun -ramp): U_g holds from superficialVelocityFrom; an

@@ -30,6 +30,10 @@ class StudyPlots(unittest.TestCase):
             parameters = {"hamakerConstant": h, "superficialVelocity": u, "nParticles": N_BEADS}
             if name != "SB20_U09":  # a run file of before the walls' constants: null in the table
                 parameters.update(hamakerWall=0.5 * h, hamakerSlot=1e-20)
+                # ... and of before the contact-scale readings (Allrun -kn, -frictionLimit, -kReal)
+                parameters.update(normalStiffness=1000.0, frictionLimit="contact", realStiffness=0.0)
+            if name == "CSB45_U09":  # stiffness-consistent cohesion, k_real 1e4 N/m
+                parameters.update(frictionLimit="net", realStiffness=1e4)
             run = synthetic.full_run(parameters, emulsion_peak=emulsion)
             run.series_time = run.series_time[:5000]
             run.probe_voidage = run.probe_voidage[:5000]
@@ -60,6 +64,15 @@ class StudyPlots(unittest.TestCase):
                 self.assertEqual(rows[name]["hamaker_wall"], 0.5 * h)
                 self.assertEqual(rows[name]["hamaker_slot"], 1e-20)
             self.assertLess(abs(rows[name]["emulsion_voidage"] - emulsion), 0.011)
+        # the readings; the Bo felt is SPEC section 2's 93.95 x sqrt(1000 / 1e4) for CSB45
+        self.assertIsNone(rows["SB20_U09"]["friction_limit"])
+        self.assertIsNone(rows["SB20_U09"]["normal_stiffness"])
+        self.assertEqual(rows["CSB30_U09"]["friction_limit"], "contact")
+        self.assertIsNone(rows["CSB30_U09"]["real_stiffness"])
+        self.assertAlmostEqual(rows["CSB30_U09"]["bond_number_effective"], 34.87, delta=0.01)
+        self.assertEqual(rows["CSB45_U09"]["friction_limit"], "net")
+        self.assertEqual(rows["CSB45_U09"]["real_stiffness"], 1e4)
+        self.assertAlmostEqual(rows["CSB45_U09"]["bond_number_effective"], 93.95 * 0.1 ** 0.5, delta=0.01)
         self.assertTrue(os.path.isfile(os.path.join(self.study, "CSB30_U06", "postProcessing",
                                                     "analysis", "analysis.json")))
 

@@ -38,6 +38,13 @@ class VoidagePdf(unittest.TestCase):
         self.assertIsNone(pdf.bubble_peak)
         self.assertLess(abs(pdf.emulsion_peak - 0.45), 0.011)
 
+    def test_no_emulsion_above_the_bubble_threshold(self):
+        # a probe in the splash above a shallow bed: bubbles at 0.93 and freeboard at 0.99 are
+        # two maxima, neither an emulsion (denser than A3's bubble threshold 0.9)
+        pdf = analyse_voidage_pdf(bimodal(emulsion=0.93, bubble=0.99, bubble_fraction=0.5))
+        self.assertIsNone(pdf.emulsion_peak)
+        self.assertAlmostEqual(pdf.bubble_peak, 0.99)
+
     def test_l1_distance(self):
         a = analyse_voidage_pdf(bimodal())
         self.assertEqual(l1_distance(a, a), 0.0)

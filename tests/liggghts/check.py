@@ -7,6 +7,8 @@ The input prints its checks as lines
 fails, or if the input printed no check at all, so it cannot pass vacuously. A reference may
 be an analytic result of contact_law.py (beside this script), written as a call with numeric
 keyword arguments and no spaces, e.g. reference=tangential_ratio(e=0.9,kn=1000,kt=285.7,...).
+A --var value may be such a call too: the input then gets the analytic value, e.g. the
+capture speed the collision of capture.in is launched at.
 
 With --expect-error REGEX the run must instead stop with a non-zero exit and an output
 that matches REGEX (a LIGGGHTS 'ERROR' line), before the first time step (or at any time
@@ -100,6 +102,9 @@ def compare_dumps(a, b, tolerance):
 def run_liggghts(binary, infile, np, variables, workdir, timeout):
     cmd = mpi_prefix(np) + [binary, "-in", os.path.basename(infile), "-log", "log.liggghts"]
     for name, value in variables:
+        if CALL.match(value):
+            value = repr(reference_value(value))
+            print(f"-var {name} {value}")
         cmd += ["-var", name, value]
     # Support files (meshes, data) live beside the input.
     for f in os.listdir(os.path.dirname(os.path.abspath(infile))):

@@ -318,6 +318,17 @@ void Foam::demCoupling::runOutput::writeParameters(const point& probe)
     f.setParameter("frictionBeads", dem.pairProperty("coefficientFriction", 1, 1, -1.0));
     f.setParameter("frictionSlot", dem.pairProperty("coefficientFriction", 1, 2, -1.0));
     f.setParameter("frictionWall", dem.pairProperty("coefficientFriction", 1, 3, -1.0));
+    // the contact-scale readings (SPEC section 2; DEM/material.in, Allrun -kn, -frictionLimit,
+    // -kReal): the beads' normal stiffness (types 1 1; -1 without a linear spring), the
+    // Coulomb limit's normal force (cohesion vdw's tangential_reduce: contact or net) and
+    // the real stiffness of stiffness-consistent cohesion (0: off)
+    f.setParameter("normalStiffness", dem.pairProperty("kn", 1, 1, -1.0));
+    f.setParameter
+    (
+        "frictionLimit",
+        std::string(dem.variable("tangentialReduce", "off") == "on" ? "net" : "contact")
+    );
+    f.setParameter("realStiffness", dem.scalarProperty("realNormalStiffness", 0.0));
     f.setParameter("particleDiameter", n > 0 ? 2*radiusSum/n : 0.0);
     f.setParameter("particleDensity", volumeSum > 0 ? massSum/volumeSum : 0.0);
     f.setParameter("nParticles", n);

@@ -77,6 +77,12 @@ public:
     // or fallback when the input defines no such property (e.g. hamakerConstant) or the
     // types lie outside its matrix (an input with fewer atom types).
     double pairProperty(const std::string& name, int typeI, int typeJ, double fallback) const;
+    // Value of a `fix property/global <name> scalar`, or fallback when the input has none
+    // (e.g. cohesion vdw's realNormalStiffness, given only for stiffness-consistent cohesion).
+    double scalarProperty(const std::string& name, double fallback) const;
+    // Value of the input's variable <name> (its current one for an index variable), or
+    // fallback when the input defines none.
+    std::string variable(const std::string& name, const std::string& fallback) const;
     // The force (N) of each `fix wall/gran ... store_force yes` on this rank's particles at
     // the last DEM step (contact and cohesion), by the fix's ID, in the input's order; walls
     // without store_force are left out.
