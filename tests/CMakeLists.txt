@@ -178,7 +178,14 @@ foreach(bad
   liggghts_test(bad_input_${case} bad_input.in --var case ${case} --expect-error "ERROR.*${message}")
 endforeach()
 
-# the combinations the issue asks for are compiled in, not left to the generic fallback
+# cohesion vdw beside each normal model it is compiled in with (HOOKE, HERTZ and
+# HOOKE_STIFFNESS, all with TANGENTIAL_HISTORY): the pull at a gap and, in contact, the
+# capped pull on top of the normal model's own force, against the formula
+foreach(normal hooke hertz hooke/stiffness)
+  string(REPLACE "/" "_" name ${normal})
+  liggghts_test(vdw_with_normal_model_${name} normal_models.in --var normal ${normal})
+endforeach()
+# ... and those combinations are compiled in, not left to the generic fallback (speed)
 if(LIGGGHTS_INCLUDE)
   foreach(normal HOOKE HOOKE_STIFFNESS HERTZ)
     add_test(NAME liggghts.compiled_in_${normal}_history_vdw

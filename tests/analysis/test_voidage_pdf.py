@@ -22,7 +22,9 @@ class VoidagePdf(unittest.TestCase):
         pdf = analyse_voidage_pdf(bimodal())
         self.assertLess(abs(pdf.emulsion_peak - 0.45), 0.011)
         self.assertLess(abs(pdf.bubble_peak - 0.97), 0.011)
-        self.assertEqual(pdf.emulsion_voidage, pdf.emulsion_peak)
+        # the emulsion voidage A1 reports is where the emulsion's samples lie (0.45), not
+        # merely the emulsion peak's attribute
+        self.assertLess(abs(pdf.summary()["emulsion_voidage"] - 0.45), 0.011)
 
     def test_emulsion_peak_moves_with_the_emulsion(self):
         pdf = analyse_voidage_pdf(bimodal(emulsion=0.55))

@@ -19,7 +19,6 @@ Description
 
 #include "fvCFD.H"
 #include "voidageModel.H"
-#include "cfddem/sphereQuadrature.h"
 
 namespace
 {
@@ -77,10 +76,13 @@ int main(int argc, char *argv[])
     }
     {
         const scalarField s(share(divided(), mesh, nearFace, r));
-        const scalar cap = cfddem::sphereCapFraction(0.1e-3/r);
+        // the cap beyond the face, of height h = r - 0.1 mm: pi h^2 (3 r - h) / 3 (written
+        // here, not the coupling's cfddem::sphereCapFraction that divided uses)
+        const scalar h = r - 0.1e-3;
+        const scalar capVolume = constant::mathematical::pi*h*h*(3*r - h)/3;
         const label beyond = mesh.findCell(nearFace + vector(0.2e-3, 0, 0));
-        check("divided: exact cap beyond one face", s[beyond], cap*V, 1e-12);
-        check("divided: the rest in the centre's cell", s[mesh.findCell(nearFace)], (1 - cap)*V, 1e-12);
+        check("divided: exact cap beyond one face", s[beyond], capVolume, 1e-12);
+        check("divided: the rest in the centre's cell", s[mesh.findCell(nearFace)], V - capVolume, 1e-12);
         check("divided: total (one face)", sum(s), V, 1e-12);
     }
     {
