@@ -306,7 +306,7 @@ set_tests_properties(case.resume_on_other_ranks PROPERTIES FIXTURES_REQUIRED ciR
                      PROCESSORS 2 COST 150)
 # OpenFOAM's DPMFoam on the same bed (cases/dpmFoamBed), converted and compared: 20 steps
 add_test(NAME case.dpmfoam_converts_and_compares
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoam
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoamComparison
                  ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 set_tests_properties(case.dpmfoam_converts_and_compares PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600)
 # -Hwall and -Hslot: a bad value stops Allrun (both cases) and Allstudy with exit 2 before

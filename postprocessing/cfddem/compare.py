@@ -10,6 +10,8 @@
 - A5: counts, frequencies and ratios side by side. A6: dominant frequencies.
 
     cfdDemCompare <ours: case or .h5> <reference: folder or .h5> [--out DIR] [--start S]
+
+--start drops both sides' series rows and bubbles before S s.
 """
 import argparse
 import os
@@ -228,7 +230,7 @@ def main(argv=None):
     parser.add_argument("--out", help="output folder (default <ours>/postProcessing/comparison)")
     add_run_options(parser)
     args = parser.parse_args(argv)
-    reference = read_reference(args.reference)
+    reference = read_reference(args.reference).from_time(args.start)  # both sides from --start
     run = load_run_of(args, args.ours)
     ours = reference_from_analysis(analyse_run(run, args.window, args.start))
     summary, sides = compare_data(ours, reference, run.width, run.band_scale)

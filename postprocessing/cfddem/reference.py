@@ -40,6 +40,17 @@ class ReferenceData:
     def has(self, table):
         return table in self.tables
 
+    def from_time(self, start):
+        """The same data without the rows of its timed tables (the series, bubbles and rise
+        velocities) before ``start`` s: what ``--start`` leaves of our run."""
+        tables = {}
+        for table, columns in self.tables.items():
+            if "time" in columns:
+                keep = np.asarray(columns["time"], float) >= start
+                columns = {name: np.asarray(values)[keep] for name, values in columns.items()}
+            tables[table] = columns
+        return ReferenceData(self.source, tables)
+
 
 def column_label(name, unit):
     return f"{name} [{unit}]"

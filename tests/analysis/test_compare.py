@@ -49,9 +49,9 @@ class Comparison(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def compare(self, reference):
+    def compare(self, reference, *options):
         out = tempfile.mkdtemp(dir=self.tmp.name)
-        result = cli("cfdDemCompare", self.ours, reference, "--out", out)
+        result = cli("cfdDemCompare", self.ours, reference, "--out", out, *options)
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(os.path.join(out, "comparison.json")) as f:
             return json.load(f), out
@@ -110,6 +110,17 @@ class Comparison(unittest.TestCase):
         self.assertLess(abs(pdf["emulsion_peak"]["shift"] - 0.1), 0.021)
         self.assertLess(abs(pdf["bubble_peak"]["shift"]), 0.021)
         self.assertGreater(pdf["l1_distance"], 1.0)
+
+    def test_start_drops_both_sides_rows_before_it(self):
+        # the reference's pressure drop 1000 times ours before 0.1 s and equal after: from
+        # --start 0.1 the means are equal (both sides' rows before 0.1 s dropped)
+        def early_spike(header, data):
+            data[data[:, 0] < 0.1, 1] *= 1000.0
+            return header, data
+        reference = self.modified_reference("pressure_drop", early_spike)[0]
+        self.assertGreater(self.compare(reference)[0]["pressure_drop"]["mean_ratio"], 1.2)
+        self.assertAlmostEqual(self.compare(reference, "--start", "0.1")[0]["pressure_drop"]["mean_ratio"],
+                               1.0, places=9)
 
     def test_scaled_velocity_gives_the_known_rms(self):
         def scale(header, data):
