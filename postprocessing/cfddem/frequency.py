@@ -3,7 +3,9 @@
 The series is resampled onto uniform times if its steps vary, linearly detrended and its
 power spectral density estimated with Welch's method (scipy.signal.welch, Hann segments of
 ``segment`` seconds, zero-padded 8 times); the dominant frequency is the highest local maximum above
-``min_frequency`` (default 0.5 Hz: slower drifts are not bubbling), refined by a parabola
+``min_frequency`` (default 0.5 Hz: slower drifts are not bubbling) and above one period per
+segment (a Welch segment of T s resolves nothing slower than 1/T: zero-padding only
+interpolates its spectrum), refined by a parabola
 through the log-power of the peak bin and its neighbours."""
 from dataclasses import dataclass
 
@@ -63,7 +65,8 @@ def dominant_frequency(time, values, min_frequency=DEFAULT_MIN_FREQUENCY, segmen
     frequency, power = welch(signal, fs=fs, window="hann", nperseg=nperseg, nfft=nfft,
                              detrend=False)
     peaks, _ = find_peaks(power)
-    peaks = peaks[frequency[peaks] > min_frequency]   # local maxima: no leakage of slower drifts
+    resolved = max(min_frequency, fs / nperseg)   # at least one period in a segment
+    peaks = peaks[frequency[peaks] > resolved]   # local maxima: no leakage of slower drifts
     dominant = None
     if len(peaks) and np.any(power[peaks] > 0):
         i = peaks[np.argmax(power[peaks])]

@@ -28,6 +28,18 @@ class DominantFrequency(unittest.TestCase):
         p = p + 400.0 * np.sin(2 * np.pi * 0.2 * t)
         self.assertLess(abs(dominant_frequency(t, p).dominant_frequency - 7.8), 0.1)
 
+    def test_no_frequency_below_one_period_of_the_record(self):
+        # 0.3 s of a 0.7 Hz swing plus a 12 Hz oscillation: the swing is a fifth of its
+        # period long, so it cannot be resolved (a record of T s resolves frequencies from
+        # 1/T = 3.3 Hz; Welch's zero-padding made a peak of it at 1.3 Hz); the dominant
+        # frequency is the 12 Hz one
+        t = np.arange(0.0, 0.3, 5e-5)
+        p = (1000.0 + 200.0 * np.sin(2 * np.pi * 0.7 * t + 1.0) + 10.0 * np.sin(2 * np.pi * 12.0 * t)
+             + np.random.default_rng(3).normal(0.0, 2.0, t.size))
+        found = dominant_frequency(t, p).dominant_frequency
+        self.assertIsNotNone(found)
+        self.assertLess(abs(found - 12.0), 1.0)
+
     def test_non_uniform_steps_are_resampled(self):
         t, p = signal(7.6, dt=1e-3)
         jitter = np.random.default_rng(4).uniform(-2e-4, 2e-4, t.size)

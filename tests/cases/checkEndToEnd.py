@@ -39,6 +39,9 @@ with h5py.File(h5, "r") as f:
     velocity = f["snapshots/%06d/particles/velocity" % with_particles[-1]]
     particle_interval = p["particleSnapshotInterval"]
     stored = (velocity.dtype, velocity.compression, velocity.shuffle, velocity.id.get_storage_size() / (n * 3 * 8))
+    series_time, series_drop = f["series/time"][:], f["series/pressureDrop"][:]
+    speeds = {snapshots[k]: np.linalg.norm(f["snapshots/%06d/particles/velocity" % k][:], axis=1).mean()
+              for k in with_particles}
 check("series rows: one per CFD step of 0.3 s", steps == 6000, f"{steps}")
 check("snapshots every 0.01 s from 0 to 0.3 s", np.allclose(snapshots, np.arange(31) * 0.01), f"{len(snapshots)}")
 check("particles with every other snapshot (particleSnapshotInterval 0.02 s)",
@@ -83,8 +86,13 @@ check("A1 emulsion voidage", number(pdf["emulsion_voidage"]) and 0.35 < pdf["emu
       f"{pdf['emulsion_voidage']}")
 v = a["solid_velocity"]
 check("A2 20 x 80 grid", len(v["ux"]) == 80 and all(len(row) == 20 for row in v["ux"]))
-check("A2 mean particle speed", number(v["mean_particle_speed"]) and 0.01 < v["mean_particle_speed"] < 1,
-      f"{v['mean_particle_speed']} m/s")
+# recomputed from the HDF5 particles: the mean |v| over the beads of the window's snapshots
+in_window = [s for t, s in speeds.items() if v["window_start"] - 1e-9 <= t <= v["window_end"] + 1e-9]
+recomputed = float(np.mean(in_window)) if in_window else float("nan")
+check("A2 mean particle speed = mean |v| of the window's particle snapshots, 0.01-1 m/s",
+      number(v["mean_particle_speed"]) and abs(v["mean_particle_speed"] / recomputed - 1) < 1e-5
+      and 0.01 < recomputed < 1, f"{v['mean_particle_speed']} m/s, recomputed {recomputed} m/s "
+      f"from {len(in_window)} snapshots")
 bands = a["bubble_diameter"]["bands"]
 check("A3 four bands", len(bands) == 4)
 seen = [b for b in bands if b["n"] > 0]
@@ -93,11 +101,33 @@ check("A3 bubbles in at least two bands, diameters of mm to cm", len(seen) >= 2 
 rise = a["bubble_rise_velocity"]["bands"]
 check("A4 two bands, a rise velocity in one at least", len(rise) == 2 and any(number(b["mean"]) for b in rise))
 events = a["bubble_events"]
-check("A5 event counts and frequencies", all(k in events for k in
-      ("coalescences", "breakups", "coalescence_frequency", "breakup_frequency", "frequency_ratio")))
+# A5: the frequencies are the counts over the tracked time, the tracked time the analysed
+# 0.3 s between the first and last gas snapshot, and this bubbling bed's bubbles merge or
+# split at least once in it
+tracked = events["tracked_time"]
+check("A5 tracked over the 0.3 s of gas snapshots", number(tracked) and abs(tracked - (snapshots[-1] - snapshots[0])) < 1e-6,
+      f"{tracked} s")
+check("A5 frequencies = counts / tracked time, ratio = coalescence / break-up frequency",
+      number(tracked) and tracked > 0
+      and abs(events["coalescence_frequency"] - events["coalescences"] / tracked) < 1e-9
+      and abs(events["breakup_frequency"] - events["breakups"] / tracked) < 1e-9
+      and (events["breakups"] == 0 or abs(events["frequency_ratio"] - events["coalescences"] / events["breakups"]) < 1e-9),
+      f"{events['coalescences']} and {events['breakups']} in {tracked} s: {events['coalescence_frequency']}, "
+      f"{events['breakup_frequency']} 1/s, ratio {events['frequency_ratio']}")
+check("A5 at least one coalescence or break-up", events["coalescences"] + events["breakups"] >= 1,
+      f"{events['coalescences']} + {events['breakups']}")
 dp = a["pressure_drop"]
-check("A6 a dominant frequency", number(dp["dominant_frequency"]) and 0.5 < dp["dominant_frequency"] < 50,
-      f"{dp['dominant_frequency']} Hz")
+# A6 against a plain periodogram (numpy's FFT of the linearly detrended, Hann-windowed
+# series): its highest bin from 1/T up, T = 0.3 s, within one bin (1/T) of A6's Welch peak
+duration = series_time[-1] - series_time[0]
+detrended = series_drop - np.polyval(np.polyfit(series_time, series_drop, 1), series_time)
+power = np.abs(np.fft.rfft(detrended * np.hanning(detrended.size))) ** 2
+bins = np.fft.rfftfreq(detrended.size, np.median(np.diff(series_time)))
+resolved = bins >= (1 - 1e-6) / duration
+periodogram_peak = float(bins[resolved][np.argmax(power[resolved])])
+check("A6 the dominant frequency within a bin of the periodogram's peak",
+      number(dp["dominant_frequency"]) and abs(dp["dominant_frequency"] - periodogram_peak) <= 1 / duration,
+      f"{dp['dominant_frequency']} Hz, periodogram {periodogram_peak:.2f} Hz (bins of {1 / duration:.2f} Hz)")
 check("mean pressure drop = bed weight per area within 10 %", abs(dp["mean"] / weight - 1) < 0.10,
       f"{dp['mean']:.1f} Pa against {weight:.1f} Pa")
 budget = a.get("weight_budget") or {}
