@@ -15,10 +15,6 @@ target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
 target_link_libraries(coreUnitTests GTest::gtest_main)
 gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 
-# References of the validations (tests/validation), from the same core formulas
-add_executable(reference validation/reference.cpp)
-target_include_directories(reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../coupling/core/include)
-
 # The documentation cannot drift: every relative link and image of README and docs/ exists;
 # every option of Allrun, Allstudy and Allwallmap -help is in docs/user-guide.md's tables
 # and every option there is accepted by its script
@@ -37,10 +33,14 @@ set_tests_properties(docs.links_exist docs.options_in_usage_and_guide docs.main_
 
 # The validations' readers of the solver's function-object tables, over a resumed run's folders
 add_test(NAME validation.function_object_tables_over_restarts
-         COMMAND /usr/bin/python3 -m unittest -v test_validation
+         COMMAND /usr/bin/python3 -m unittest -v test_validation.ResumedRunTables
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
-set_tests_properties(validation.function_object_tables_over_restarts PROPERTIES
-                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# V6's expected values (tests/validation/references.py, not coupling/core) in the Stokes limit
+add_test(NAME validation.settling_reference_stokes_limit
+         COMMAND /usr/bin/python3 -m unittest -v test_validation.SettlingReference
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+set_tests_properties(validation.function_object_tables_over_restarts validation.settling_reference_stokes_limit
+                     PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # The validations' scheduler (sideBySide.sh): runs side by side within the cores, each
 # group's output printed whole, failures summed, SIGTERM stopping them all
 add_test(NAME validation.side_by_side_scheduler

@@ -11,12 +11,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation  # noqa: E402
-
-
-
-def ergun(d, rho, mu, eps, U):
-    """Ergun (1952) pressure gradient (Pa/m): coupling/core's ergunPressureGradient."""
-    return float(validation.reference("ergun", d, rho, mu, eps, U)[0])
+from references import ergun_gradient  # noqa: E402
 
 
 def main():
@@ -40,7 +35,7 @@ def main():
     gradient = (P[k1] - P[k2]) / (args.dz * (k2 - k1))
     # the voidage between the two cell centres: half of each end layer
     mean_eps = (0.5 * E[k1] + sum(E[k1 + 1:k2]) + 0.5 * E[k2]) / (k2 - k1)
-    reference = ergun(args.d, rho, mu, mean_eps, args.U)
+    reference = ergun_gradient(args.d, rho, mu, mean_eps, args.U)
     print(f"# V4 {args.name}: layers {k1}..{k2}, voidage {mean_eps:.4f}, "
           f"grad p {gradient:.1f} Pa/m, Ergun {reference:.1f} Pa/m")
     validation.report(f"V4_ergun_{args.name}", gradient, reference, args.tolerance)

@@ -7,6 +7,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation  # noqa: E402
+from references import settling_history, terminal_speed  # noqa: E402
 
 case = sys.argv[1]
 rows = validation.read_columns(os.path.join(case, "DEM", "post", "velocity.dat"))
@@ -14,9 +15,9 @@ if len(rows) < 10:
     validation.fail(f"{case}: DEM/post/velocity.dat has {len(rows)} rows")
 dt = rows[1][0] - rows[0][0]
 # SPEC section 2 bead, section 3 air
-out = validation.reference("settling", "580e-6", "1556", "1.2", "1.85e-5", "9.81", repr(dt), len(rows))
-terminal = float(out[0].split()[1])
-history = {round(float(t) / dt): float(w) for t, w in (line.split() for line in out[1:] if line)}
+bead_and_air = (580e-6, 1556.0, 1.2, 1.85e-5, 9.81)
+terminal = terminal_speed(*bead_and_air)
+history = {round(t / dt): w for t, w in settling_history(*bead_and_air, [row[0] for row in rows]).items()}
 
 worst = 0.0
 for t, vz, _ in rows:

@@ -3,10 +3,12 @@ run cut off at 0.4275 s went on from its 0.4 s checkpoint, so its tables are in
 postProcessing/<name>/0 and postProcessing/<name>/0.4, and the rows past 0.4 s in the first
 are the interrupted run's, replaced by the second's (the row at 0.4 s itself is the
 checkpoint's state, kept)."""
+import math
 import os
 import tempfile
 import unittest
 
+import references
 import validation
 
 HEADER = """# Region type :          patch inlet
@@ -56,6 +58,27 @@ class ResumedRunTables(unittest.TestCase):
         t, p, _ = validation.patch_average(case, "outletPressure")
         self.assertEqual(len(t), 4)
         self.assertEqual(p, [3.0] * 4)
+
+
+class SettlingReference(unittest.TestCase):
+    """V6's expected values (references.py) in the Stokes limit, where they have a closed
+    form: a 5 um bead, Re about 1e-5, where Dallavalle's C_D is 23.04 / Re (the cross term
+    6.05 / sqrt(Re) adds under 1 %): w_t = (24 / 23.04) (rho_p - rho_f) g d^2 / (18 mu), and
+    from rest w(t) = w_t (1 - exp(-t / tau)), tau = w_t rho_p / ((rho_p - rho_f) g)."""
+    bead = (5e-6, 1556.0, 1.2, 1.85e-5, 9.81)
+
+    def test_stokes_terminal_speed(self):
+        d, rho_p, rho_f, mu, g = self.bead
+        stokes = 24.0 / 23.04 * (rho_p - rho_f) * g * d ** 2 / (18.0 * mu)
+        self.assertAlmostEqual(references.terminal_speed(*self.bead) / stokes, 1.0, delta=0.01)
+
+    def test_stokes_relaxation_from_rest(self):
+        d, rho_p, rho_f, mu, g = self.bead
+        w_t = references.terminal_speed(*self.bead)
+        tau = w_t * rho_p / ((rho_p - rho_f) * g)
+        history = references.settling_history(*self.bead, [tau, 3 * tau])
+        for t, w in history.items():
+            self.assertAlmostEqual(w / (w_t * (1 - math.exp(-t / tau))), 1.0, delta=0.01)
 
 
 if __name__ == "__main__":

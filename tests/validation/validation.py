@@ -138,18 +138,6 @@ def latest_time(case):
     return max(times)[1]
 
 
-def reference(*args):
-    """Output lines of the C++ reference tool (tests/validation/reference.cpp, built by
-    Allwmake into build/tests), which evaluates coupling/core's formulas."""
-    import os
-    import subprocess
-    tool = os.environ.get("CFDDEM_REFERENCE",
-                          os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                       "build", "tests", "reference"))
-    out = subprocess.run([tool] + [str(a) for a in args], check=True, capture_output=True, text=True)
-    return out.stdout.splitlines()
-
-
 def layer_means(values, cells_per_layer):
     """Means over each horizontal layer of cells (blockMesh numbers x, then y, then z)."""
     n = cells_per_layer
