@@ -74,8 +74,11 @@ TEST(Gidaspow, DenseBranchReproducesErgunInModelA)
             const double u = U / eps;
             const double n = (1 - eps) / drag::sphereVolume(d);
             const double gradP = n * drag::gidaspowCoefficient(air, d, eps, u) * u / eps;
-            const double ergun = drag::ergunPressureGradient(air, d, eps, U);
+            // Ergun (1952), written here: 150 mu (1-eps)^2 U/(eps^3 d^2) + 1.75 rho (1-eps) U^2/(eps^3 d)
+            const double ergun = 150 * air.viscosity * std::pow(1 - eps, 2) * U / (std::pow(eps, 3) * d * d)
+                               + 1.75 * air.density * (1 - eps) * U * U / (std::pow(eps, 3) * d);
             EXPECT_NEAR(gradP, ergun, 1e-12 * ergun) << "eps " << eps << " U " << U;
+            EXPECT_NEAR(drag::ergunPressureGradient(air, d, eps, U), ergun, 1e-12 * ergun);
         }
 }
 
