@@ -25,20 +25,34 @@ def coupling_log(case):
     return validation.function_object_rows(case, "demCoupling", "coupling.dat")[0]
 
 
+def beads(case):
+    """From the run's HDF5 file, not the solver's log: the particle count of every snapshot
+    with particles, and the beads' mass and volume, sum of rho_p (4/3) pi r^3 over the last
+    snapshot's beads; and the domain's volume."""
+    import h5py
+    import numpy as np
+    with h5py.File(os.path.join(case, "postProcessing", "cfdDem.h5"), "r") as f:
+        p = f["parameters"].attrs
+        keys = sorted(k for k in f["snapshots"] if k.isdigit() and "particles" in f["snapshots"][k])
+        counts = [len(f[f"snapshots/{k}/particles/id"]) for k in keys]
+        radius = f[f"snapshots/{keys[-1]}/particles/radius"][()].astype(float)
+        volume = float(np.sum(4.0 / 3.0 * np.pi * radius ** 3))
+        domain = float(np.prod(np.asarray(p["domainMax"], float) - np.asarray(p["domainMin"], float)))
+        return counts, float(p["particleDensity"]) * volume, volume, domain
+
+
 def mean_pressure_drop(case, t_from):
-    """Mean of rho (p_inlet - p_outlet) over t >= t_from, and the V3 reference."""
+    """Mean of rho (p_inlet - p_outlet) over t >= t_from, and the V3 reference: the beads' and
+    the gas's weight over the cross-section, the gas filling the domain less the beads."""
     rho_gas, _ = validation.transport_properties(case)
     t, p_in, area = validation.patch_average(case, "inletPressure")
     _, p_out, _ = validation.patch_average(case, "outletPressure")
     drops = [rho_gas * (a - b) for ti, a, b in zip(t, p_in, p_out) if ti >= t_from]
     if not drops:
         validation.fail(f"{case}: no pressure samples after t = {t_from}")
-    log = coupling_log(case)
-    late = [r for r in log if r[0] >= t_from]
-    mass = sum(r[2] for r in late) / len(late)
-    gas_volume = sum(r[3] for r in late) / len(late)
-    reference = (mass * G + rho_gas * G * gas_volume) / area
-    return sum(drops) / len(drops), reference, log
+    _, mass, solid_volume, domain_volume = beads(case)
+    reference = (mass * G + rho_gas * G * (domain_volume - solid_volume)) / area
+    return sum(drops) / len(drops), reference, coupling_log(case)
 
 
 def main():
@@ -66,12 +80,18 @@ def main():
         drop, reference, _ = mean_pressure_drop(args.case, t_from)
         validation.report(f"{args.check}{tag}", drop, reference, args.tolerance)
 
-    # Momentum: gas taken - gas pending = particles given (N s), columns 4-6, 7-9, 10-12
-    worst = max(r[13] for r in log if any(abs(x) > 0 for x in r[10:13]))
+    # Momentum, recomputed from the impulses (N s) the log sums, not its own imbalance column:
+    # the gas's taken (columns 4-6) less its pending (7-9) is what the particles were given
+    # (10-12), |taken - pending - given| / |taken| at every step
+    def imbalance(row):
+        residual = [a - b - c for a, b, c in zip(row[4:7], row[7:10], row[10:13])]
+        taken = sum(x * x for x in row[4:7]) ** 0.5
+        return (sum(x * x for x in residual) ** 0.5 / taken) if taken > 0 else 0.0
+    worst = max(imbalance(r) for r in log)
     given = log[-1][10:13]
     print(f"# V7: drag impulse given to the particles {given} N s; worst relative imbalance {worst:.3g}")
     validation.report(f"V7_momentum_balance{tag}", worst, 0.0, 1e-8, rel_error=worst)
-    counts = [r[1] for r in log]
+    counts = beads(args.case)[0]   # every particle snapshot of the HDF5 file
     lost = max(abs(c - counts[0]) for c in counts)
     validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
 
