@@ -220,11 +220,27 @@ def main():
         else:
             print(f"# {name} (not checked: --branch {args.branch}): {h0[f'U_mf_{branch}']:.4f} m/s, "
                   f"{abs(h0[f'U_mf_{branch}'] - args.reference) / args.reference:.3f} from {args.reference}")
+    # a deep bed in a 7.2 mm column slugs: the slugs' wall friction lifts dp above W (V3
+    # checks dp = W in a bubbling bed, to 5 %); here within 25 %. No plateau at U_g >= 1.25
+    # U_mf (a sweep that never fluidized the bed, or no U_mf) is a failure, not a skip
     if h0["fluidized_plateaus"]:
-        # a deep bed in a 7.2 mm column slugs: the slugs' wall friction lifts dp above W
-        # (V3 checks dp = W in a bubbling bed, to 5 %); here within 25 %
         validation.report("V5_fluidized_dp_H0", h0["fluidized_dp_over_weight"] * h0["weight_per_area_Pa"],
                           h0["weight_per_area_Pa"], 0.25)
+    else:
+        print("# V5_fluidized_dp_H0: no plateau at U_g >= 1.25 U_mf to check")
+        validation.report("V5_fluidized_dp_H0", float("nan"), h0["weight_per_area_Pa"], 0.25, rel_error=1.0)
+    if h0["swept_down"]:
+        # the decreasing branch: the bed re-packs from bubbling looser than it settled, so its
+        # packed line lies lower and crosses W later; Ergun's U_mf goes as eps^3 / (1 - eps)^2,
+        # 1.24 times higher at 0.41 than at the settled 0.39: U_mf down / up within 1-1.3
+        ratio = h0["U_mf_down"] / h0["U_mf_up"]
+        validation.report("V5_Umf_H0_decreasing_over_increasing", ratio, 1.15, 0.15 / 1.15)
+        # and below U_mf the settled bed's drop is the higher: dp_up - dp_down > 0 at every
+        # packed velocity swept both ways
+        packed = [h["dp_up_minus_down_over_weight"] for h in h0["hysteresis"] if h["U"] < h0["U_mf_up"]]
+        lowest = min(packed) if packed else float("nan")
+        validation.report("V5_hysteresis_packed_H0", lowest, 0.0, 0.0,
+                          rel_error=0.0 if packed and lowest > 0 else 1.0)
     if args.cohesive:
         c = res["cohesive"]
         # the cohesive bed holds on: it leaves the packed line at a higher velocity than the

@@ -18,13 +18,48 @@
 #   first_then_side_by_side <job prefix> <function> <args>...
 #       a run of <function> per <args> (a colon-separated list of its arguments): the first
 #       settles the bed the others share, then they go side by side, a job each
+#   timed <seconds> <command...>
+#       the command under coreutils' timeout (its own process group, killed whole when the
+#       time is up, SIGKILL 30 s after SIGTERM); its status, 124 when it timed out; the
+#       script's SIGINT or SIGTERM reaches it too (its pid is in <logs>/timed.pids)
+#   expect_checks <job> <n>  the job must print n VALIDATION lines (count_checks checks)
+#   count_checks             one line per job whose log has not its expected count of
+#                            VALIDATION lines; their number is its status
 #   succeeded <job>...       whether those jobs (ended) had no failure
 #   failures                 the failures of every job, summed
 
 side_by_side_init() {
     logs=$1 cores=$2
     rm -rf "$logs" && mkdir -p "$logs" && echo 0 > "$logs/cores.used"
-    trap 'trap - INT TERM; kill 0' INT TERM   # the runs in the background with the script
+    # the runs in the background with the script, and the timed ones in their own groups
+    trap 'trap - INT TERM; kill $(cat "$logs/timed.pids" 2> /dev/null) 2> /dev/null; kill 0' INT TERM
+}
+
+timed() {
+    local limit=$1 pid rc
+    shift
+    timeout --kill-after=30 "$limit" "$@" &
+    pid=$!
+    (flock 9 && echo "$pid" >> "$logs/timed.pids") 9> "$logs/cores.lock"
+    wait "$pid"
+    rc=$?
+    return $rc
+}
+
+expect_checks() {
+    echo "$1 $2" >> "$logs/expected.checks"
+}
+
+count_checks() {
+    local name n found missing=0
+    while read -r name n; do
+        found=$(grep -c '^VALIDATION ' "$logs/$name.log" 2> /dev/null)
+        if [ "${found:-0}" -ne "$n" ]; then
+            echo "tests/validation/run: $name printed ${found:-0} VALIDATION line(s) of its $n"
+            missing=$((missing + 1))
+        fi
+    done < <(cat "$logs/expected.checks" 2> /dev/null)
+    return $missing
 }
 
 take_cores() {
