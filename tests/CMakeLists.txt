@@ -278,6 +278,10 @@ add_test(NAME paraview.reads_xdmf_and_renders_snapshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 set_tests_properties(paraview.reads_xdmf_and_renders_snapshot PROPERTIES
                      FIXTURES_REQUIRED ciRun SKIP_RETURN_CODE 77 TIMEOUT 300)
+# ... and its skip path: without pvpython it exits 77 with the reason
+add_test(NAME paraview.skips_without_pvpython
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/skipsWithoutParaView ${CMAKE_CURRENT_BINARY_DIR}/paraview/skip)
+set_tests_properties(paraview.skips_without_pvpython PROPERTIES TIMEOUT 30)
 # SPEC V9: a run in two parts (Allrun -resume) against one in one go, serial, on 2 and 4 ranks;
 # killed with SIGKILL and resumed; the restarts that must stop
 # np 4: Allrun's 2 x 2 split, its band cut inside the bed, so that read_restart's atoms move

@@ -7,6 +7,7 @@ plots exist, and analysis.json holds every figure of SPEC section 6 with plausib
 import json
 import math
 import os
+import shutil
 import sys
 
 import h5py
@@ -57,7 +58,13 @@ check("XDMF particles as vertex cells", xmf.count('TopologyType="Polyvertex"') =
 log = open(os.path.join(case, "log.cfdDemFoam")).read()
 check("the run prints its output's size at the start and at the end",
       "MB per simulated second" in log and "HDF5 output: 31 snapshots written (31 in the file)" in log)
-check("the ParaView snapshot of the main job", os.path.isfile(os.path.join(case, "postProcessing", "snapshot.png")))
+# with ParaView the main job's snapshot; without it (the paraview test then skips) Allrun
+# says so and goes on
+if shutil.which("pvpython"):
+    check("the ParaView snapshot of the main job", os.path.isfile(os.path.join(case, "postProcessing", "snapshot.png")))
+else:
+    said = "cfdDemSnapshot failed (ParaView missing?)" in open(os.path.join(case, "Allrun.out")).read()
+    check("no pvpython: Allrun warns that the snapshot failed and goes on", said)
 
 out = os.path.join(case, "postProcessing", "analysis")
 plots = ["voidage_pdf", "solid_velocity", "bubble_diameter", "bubble_rise_velocity", "bubble_events",
