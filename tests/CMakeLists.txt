@@ -260,6 +260,16 @@ bad_input(output_deflate_level_out_of_range deflateLevel
   --expect-fatal "deflateLevel is 12. it must be 0 .no compression. to 9")
 bad_input(output_unknown_precision precision
   --expect-fatal "snapshotPrecision is half. it must be single or double")
+# the face-flux ddt correction is Euler's: another ddt scheme is refused
+bad_input(ddt_scheme_not_euler ddtScheme
+  --expect-fatal "ddtSchemes: ddt.voidfraction,U. is CrankNicolson. cfdDemFoam's ddt flux correction is the Euler scheme's"
+  --expect-fatal "file: .*system/fvSchemes")
+# the voidage floor: a single bead (voidage 0.999987 in its 2 cm cube: 1 - pi/6 (0.58 mm)^3
+# / 8e-6 m3) under a floor of 0.99999 is clipped, said once, counted in the progress lines
+bad_input(voidage_floor_reported voidageFloor
+  --expect-output "the voidage of [12] cell.s. fell below minVoidage 0.99999 and was clipped to it: [0-9.]+e-11 m3 of solid"
+  --expect-output "Voidage floor: minVoidage 0.99999 clipped [0-9]+ cell.s. at [0-9]+ of the run's voidage updates"
+  --expect-output "^End")
 bad_input(small_cells_warn smallCells
   --expect-output "21600 cells are smaller than 3 particle diameters"
   --expect-output "^End")

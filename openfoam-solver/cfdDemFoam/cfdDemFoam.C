@@ -32,6 +32,7 @@ Usage
 #include "runOutput.H"
 #include "runProgress.H"
 #include "stopSignal.H"
+#include "checkDdtSchemes.H"
 
 int main(int argc, char *argv[])
 {
@@ -53,6 +54,7 @@ int main(int argc, char *argv[])
     Pout.precision(10);
     Perr.precision(10);
     #include "createMesh.H"
+    checkDdtSchemes(mesh);
 
     pimpleControl pimple(mesh);
 

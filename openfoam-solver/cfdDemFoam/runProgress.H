@@ -125,6 +125,20 @@ public:
             100*(t.coupling() + cfd_)/std::max(t.dem + t.coupling() + cfd_, 1e-300)
         );
         Foam::Info<< line << Foam::nl;
+        const Foam::demCoupling::demCloud::voidageFloorStats& floor = cloud.voidageFloor();
+        if (floor.steps > 0)
+        {
+            std::snprintf
+            (
+                line, sizeof line,
+                "Voidage floor: minVoidage %g clipped %.0f cell(s) at %ld of the "
+                "run's voidage updates; at most %.4g m3 of solid (%.3g %% of the "
+                "particles' volume) dropped in one",
+                cloud.minVoidage(), floor.cellSteps, long(floor.steps),
+                floor.worstDropped, 100*floor.worstFraction
+            );
+            Foam::Info<< line << Foam::nl;
+        }
         if (Foam::Pstream::parRun())
         {
             const Foam::demCoupling::demCloud::balanceStats& b = cloud.balance();

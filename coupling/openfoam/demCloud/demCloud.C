@@ -566,8 +566,45 @@ void Foam::demCoupling::demCloud::computeVoidage()
         const scalar* rec = &visitors_[k*recordSize];
         voidage_->addParticle(vec(rec + X), rec[R], visitorCell_[k], solid);
     }
-    voidfraction_.primitiveFieldRef() = max(1 - solid/mesh_.V(), minVoidage_);
+    const scalarField eps(1 - solid/mesh_.V());
+    label clipped = 0;
+    scalar dropped = 0;
+    forAll(eps, c)
+    {
+        if (eps[c] < minVoidage_)
+        {
+            clipped++;
+            dropped += (minVoidage_ - eps[c])*mesh_.V()[c];
+        }
+    }
+    voidfraction_.primitiveFieldRef() = max(eps, minVoidage_);
     voidfraction_.correctBoundaryConditions();
+    reduce(clipped, sumOp<label>());
+    if (clipped)
+    {
+        // the floor keeps the gas equations solvable, but the solid it drops
+        // is drag and weight the gas no longer carries: say so once, count it
+        reduce(dropped, sumOp<scalar>());
+        const scalar total = returnReduce(sum(solid), sumOp<scalar>());
+        const scalar fraction = total > 0 ? dropped/total : 0;
+        if (floor_.steps == 0)
+        {
+            WarningInFunction
+                << "at t = " << mesh_.time().timeName() << " s the voidage of "
+                << clipped << " cell(s) fell below minVoidage " << minVoidage_
+                << " and was clipped to it: " << dropped << " m3 of solid ("
+                << 100*fraction << " % of the particles' volume) is not seen "
+                << "by the gas; the progress lines count the steps that clip"
+                << endl;
+        }
+        floor_.steps++;
+        floor_.cellSteps += clipped;
+        if (dropped > floor_.worstDropped)
+        {
+            floor_.worstDropped = dropped;
+            floor_.worstFraction = fraction;
+        }
+    }
     time_.voidage += secondsSince(t0);
 }
 

@@ -98,6 +98,16 @@ public:
         }
     };
 
+    //- The cells whose voidage fell below minVoidage and were clipped to it,
+    //  over the run's coupling steps: the solid volume the gas did not see
+    struct voidageFloorStats
+    {
+        label steps = 0;            // coupling steps with a clipped cell
+        scalar cellSteps = 0;       // clipped cells, summed over the steps
+        scalar worstDropped = 0;    // m3, the most solid volume dropped in a step
+        scalar worstFraction = 0;   // of the particles' volume, in that step
+    };
+
 private:
 
         const fvMesh& mesh_;
@@ -144,6 +154,7 @@ private:
 
         timings time_;
         balanceStats balance_;
+        voidageFloorStats floor_;
         bool resumed_;
         scalar checkpointInterval_;
         label checkpointsKept_;
@@ -230,6 +241,8 @@ public:
 
     const timings& wallTimes() const { return time_; }
     const balanceStats& balance() const { return balance_; }
+    const voidageFloorStats& voidageFloor() const { return floor_; }
+    scalar minVoidage() const { return minVoidage_; }
     //- Bytes a rank sends per coupling step, mean and most over the ranks
     //  (collective: every rank calls it)
     void trafficPerStep(scalar& meanBytes, scalar& maxBytes) const;
