@@ -176,6 +176,10 @@ Foam::demCoupling::demCloud::demCloud
             << " checkpointsKept " << checkpointsKept_ << "; neither may be"
             << " negative (0: every write time, all kept)" << exit(FatalIOError);
     }
+    Info<< "modelType " << (modelA_
+        ? "A: the gas feels eps grad p, the particles -V_p grad p (the paper's Eq. 4)"
+        : "B: the gas feels grad p, the particles the drag over eps (SPEC section 3)")
+        << endl;
     const wordList forceNames(dict_.get<wordList>("forceModels"));
     forces_.setSize(forceNames.size());
     forAll(forceNames, i)
