@@ -99,10 +99,10 @@ public:
     };
 
     //- The cells whose voidage fell below minVoidage and were clipped to it,
-    //  over the run's coupling steps: the solid volume the gas did not see
+    //  over the run's voidage updates: the solid volume the gas did not see
     struct voidageFloorStats
     {
-        label steps = 0;            // coupling steps with a clipped cell
+        label steps = 0;            // voidage updates with a clipped cell
         scalar cellSteps = 0;       // clipped cells, summed over the steps
         scalar worstDropped = 0;    // m3, the most solid volume dropped in a step
         scalar worstFraction = 0;   // of the particles' volume, in that step
