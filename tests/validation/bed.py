@@ -52,7 +52,7 @@ def mean_pressure_drop(case, t_from):
         validation.fail(f"{case}: no pressure samples after t = {t_from}")
     _, mass, solid_volume, domain_volume = beads(case)
     reference = (mass * G + rho_gas * G * (domain_volume - solid_volume)) / area
-    return sum(drops) / len(drops), reference, coupling_log(case)
+    return sum(drops) / len(drops), reference
 
 
 def main():
@@ -77,7 +77,7 @@ def main():
     t_from = args.t_from if args.t_from is not None else 0.5 * t_end
     tag = args.tag
     if not args.no_v3:
-        drop, reference, _ = mean_pressure_drop(args.case, t_from)
+        drop, reference = mean_pressure_drop(args.case, t_from)
         validation.report(f"{args.check}{tag}", drop, reference, args.tolerance)
 
     # Momentum, recomputed from the impulses (N s) the log sums, not its own imbalance column:
@@ -128,8 +128,8 @@ def main():
         volume, serial_volume = log[0][3], serial_log[0][3]
         validation.report(f"V7_parallel_gas_volume{tag}", volume, serial_volume, 1e-12)
         if not args.no_v3:
-            drop, _, _ = mean_pressure_drop(args.case, t_from)
-            serial_drop, _, _ = mean_pressure_drop(args.serial, t_from)
+            drop, _ = mean_pressure_drop(args.case, t_from)
+            serial_drop, _ = mean_pressure_drop(args.serial, t_from)
             validation.report(f"V7_parallel_pressure_drop{tag}", drop, serial_drop, 0.05)
     sys.exit(validation.exit_status())
 

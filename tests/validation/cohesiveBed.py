@@ -51,7 +51,7 @@ def main():
     ap.add_argument("--budget", type=float, default=0.02)
     ap.add_argument("--tag", default="")
     args = ap.parse_args()
-    drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
+    drop, weight = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(load_run(args.case), args.t_from)
     if budget is None:
         validation.fail(f"{args.case}: no wall forces (postProcessing/demWallForces) for the weight budget")

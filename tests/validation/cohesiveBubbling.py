@@ -73,7 +73,7 @@ def main():
               f" {blocks} blocks for the CIs, not 10")
     (up, up_ci), (down, down_ci) = block_mean(centre, blocks), block_mean(walls, blocks)
 
-    drop, weight, _ = bed.mean_pressure_drop(args.case, args.t_from)
+    drop, weight = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(run, args.t_from)
     if budget:
         print(f"# V8{args.tag} weight budget {format_budget(budget)}")
