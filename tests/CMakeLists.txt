@@ -151,6 +151,22 @@ foreach(bad
   liggghts_test(subdomain_cuts_bad_${case} packing.in --np 4 --var px 2 --var pz 2 --var cut 1 --var cuts "${cuts}"
                 --expect-error "ERROR.*subdomain_cuts: .*${message}")
 endforeach()
+# The fused pair loop (liggghts-plugins/src/pair_gran_fused.h, the default) gives LIGGGHTS'
+# own loop's forces, torques and trajectories bit for bit: on a settled bed of two bead kinds,
+# each literal and net-force friction limit, and on the bed still shaken (collisions)
+foreach(variant "settled|" "settled_net_friction|--var reduce on --var-b reduce on"
+                "shaken|--var settle 2000 --var-b settle 2000")
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 name)
+  list(GET parts 1 vars)
+  separate_arguments(vars)
+  liggghts_test(contact_path_fused_equals_stock_${name} contact_paths.in --compare contacts.dump
+                --var path fused --var-b path stock ${vars} --tolerance 0
+                --expect-output "contact path fused" --expect-output-b "contact path stock \\(contact_path stock\\)")
+endforeach()
+# ... while a different bed does differ (the control that the comparison can fail)
+liggghts_test(contact_path_comparison_control contact_paths.in --compare contacts.dump --expect-different
+              --var path fused --var-b path stock --var-b H 3.5e-19 --tolerance 1e-9)
 # H = 0 costs nothing and changes nothing: bit-identical to no cohesion ...
 liggghts_test(zero_hamaker_equals_no_cohesion packing.in --compare final.dump
               --var cohesion vdw --var H 0 --var-b cohesion off --var-b H 0 --tolerance 0)
@@ -171,7 +187,8 @@ foreach(bad
     "zero_weight_fraction|cutoffWeightFraction is 0"
     "zero_real_stiffness|realNormalStiffness is 0"
     "real_stiffness_without_kn|realNormalStiffness scales the cohesion by sqrt.k_n / k_real. of a linear spring"
-    "no_gravity|no 'fix gravity'")
+    "no_gravity|no 'fix gravity'"
+    "bad_contact_path|pair gran: contact_path is 'fast'; it must be fused or stock")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 case)
   list(GET parts 1 message)

@@ -209,20 +209,13 @@ namespace ContactModels {
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
     // Touching (overlap): the gap is below the floor, so the force is the capped one.
-    // This is the hot path of a dense bed: no division beyond R*, no square root.
     inline void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
     {
-      const cfddem::vdw::HamakerLaw & law = lawFor(sidata);
-      if (!law.active()) return;
+      if (!acts(sidata.itype, sidata.jtype)) return;
+      const double Fn = touchingForce(sidata);
+      if (Fn == 0.0) return;
 
-      const double effRadius = effectiveRadius(sidata);
-      if (neighbor->ago == 0)
-        checkNeighborRange(law, effRadius, sidata.is_wall ? sidata.radi : sidata.radsum, sidata);
-      if (!keeps(law, effRadius, 0.0, sidata)) return;
-      const double Fn = law.maxForce(effRadius);
-
-      // the net normal force, never a negative limit (see tangential_reduce above)
-      if (tangentialReduce_) sidata.Fn = std::max(sidata.Fn - Fn, 0.0);
+      if (tangentialReduce_) sidata.Fn = frictionNormalForce(sidata.Fn, Fn);
       if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
       apply(sidata, sidata.en, Fn, i_forces, j_forces);
     }
@@ -231,26 +224,62 @@ namespace ContactModels {
     // distance factor times the radius sum, and for walls within (factor - 1) R.
     inline void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
     {
-      const cfddem::vdw::HamakerLaw & law = lawFor(scdata);
-      if (!law.active()) return;
+      if (!acts(scdata.itype, scdata.jtype)) return;
 
       const double r = std::sqrt(scdata.rsq);
-      const double lengthScale = scdata.is_wall ? scdata.radi : scdata.radsum;
-      const double gap = r - lengthScale;
-      const double effRadius = effectiveRadius(scdata);
-      if (neighbor->ago == 0) checkNeighborRange(law, effRadius, lengthScale, scdata);
-      if (!keeps(law, effRadius, gap, scdata))
+      const double Fn = gapForce(scdata, r - (scdata.is_wall ? scdata.radi : scdata.radsum));
+      if (Fn == 0.0)
       {
         if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
         return;
       }
-      const double Fn = law.force(effRadius, gap);
 
       const double rinv = 1.0 / r;
       const double en[3] = { scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv };
       scdata.has_force_update = true;
       if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
       apply(scdata, en, Fn, i_forces, j_forces);
+    }
+
+    // The law in plain calls, for a pair loop that evaluates the whole contact law in one
+    // pass (pair_gran_fused.h); surfacesIntersect and surfacesClose are built from them.
+
+    // Whether these atom types attract at all (H > 0).
+    inline bool acts(int itype, int jtype) const { return laws[itype * typeStride + jtype].active(); }
+
+    // The attraction of a touching pair or wall contact (gap below the floor), 0 where the
+    // cut-off drops it; effRadius, where given, is the contact's R* (effectiveRadius). The hot path of a dense bed: no division beyond R*, no square root.
+    inline double touchingForce(const SurfacesCloseData & d) const
+    {
+      return touchingForce(d, effectiveRadius(d));
+    }
+    inline double touchingForce(const SurfacesCloseData & d, double effRadius) const
+    {
+      const cfddem::vdw::HamakerLaw & law = lawFor(d);
+      if (neighbor->ago == 0)
+        checkNeighborRange(law, effRadius, d.is_wall ? d.radi : d.radsum, d);
+      if (!keeps(law, effRadius, 0.0, d)) return 0.0;
+      return law.maxForce(effRadius);
+    }
+
+    // The attraction across a surface gap > 0, 0 where the cut-off drops it.
+    inline double gapForce(const SurfacesCloseData & d, double gap) const
+    {
+      return gapForce(d, gap, effectiveRadius(d));
+    }
+    inline double gapForce(const SurfacesCloseData & d, double gap, double effRadius) const
+    {
+      const cfddem::vdw::HamakerLaw & law = lawFor(d);
+      if (neighbor->ago == 0) checkNeighborRange(law, effRadius, d.is_wall ? d.radi : d.radsum, d);
+      if (!keeps(law, effRadius, gap, d)) return 0.0;
+      return law.force(effRadius, gap);
+    }
+
+    // The normal force the Coulomb limit takes, of a contact force Fc held by Fvdw: Fc
+    // (tangential_reduce off), or the net max(Fc - Fvdw, 0), never a negative limit.
+    inline double frictionNormalForce(double contactForce, double vdwForce) const
+    {
+      return tangentialReduce_ ? std::max(contactForce - vdwForce, 0.0) : contactForce;
     }
 
   private:

@@ -17,10 +17,13 @@ with --allow-steps).
 With --compare FILE the input runs twice, as given and with --np-b/--var-b, and the two
 copies of FILE it writes (a LIGGGHTS dump 'id x y z ...') must agree to --tolerance
 (absolute, per number; 0 demands identical numbers). Atoms are matched by their position
-in the first snapshot, since atom ids depend on the processor count.
+in the first snapshot, since atom ids depend on the processor count. --expect-output RE
+(--expect-output-b RE) asks the first (second) run's output to match RE, e.g. that it ran
+the code path it is meant to compare.
 
 Usage: check.py --liggghts BIN --input FILE [--np N] [--var NAME VALUE]...
-                [--expect-error RE | --compare FILE [--np-b N] [--var-b NAME VALUE]... --tolerance T]
+                [--expect-error RE | --compare FILE [--np-b N] [--var-b NAME VALUE]... --tolerance T
+                 [--expect-output RE] [--expect-output-b RE]]
 """
 import argparse
 import math
@@ -154,13 +157,18 @@ def main():
     ap.add_argument("--np-b", type=int)
     ap.add_argument("--var-b", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     ap.add_argument("--tolerance", type=float, default=0.0)
+    ap.add_argument("--expect-output", action="append", default=[], metavar="RE",
+                    help="with --compare: the first run's output must match RE")
+    ap.add_argument("--expect-output-b", action="append", default=[], metavar="RE",
+                    help="with --compare: the second run's output must match RE")
     ap.add_argument("--expect-different", action="store_true",
                     help="the two runs must differ by more than --tolerance (a control for --compare)")
     args = ap.parse_args()
 
     if args.compare:
         dumps = []
-        for np, variables in ((args.np, args.var), (args.np_b or args.np, args.var_b or args.var)):
+        for np, variables, expected in ((args.np, args.var, args.expect_output),
+                                        (args.np_b or args.np, args.var_b or args.var, args.expect_output_b)):
             with tempfile.TemporaryDirectory(prefix="liggghts-test-") as workdir:
                 rc, output = run_liggghts(args.liggghts, args.input, np, variables, workdir, args.timeout)
                 if rc != 0:
@@ -168,6 +176,12 @@ def main():
                     print(f"FAIL: LIGGGHTS exited with {rc} (np={np}, vars={variables})")
                     return 1
                 dumps.append(read_dump(os.path.join(workdir, args.compare)))
+            missing = [pattern for pattern in expected if not re.search(pattern, output, re.MULTILINE)]
+            if missing:
+                print(output[-3000:])
+                print(f"FAIL: the run np={np} vars={variables} printed nothing matching /{missing[0]}/")
+                print("0 passed, 1 failed")
+                return 1
             print(f"run np={np} vars={variables}: {output.strip().splitlines()[-1] if output.strip() else ''}")
         problem, stats = compare_dumps(dumps[0], dumps[1], args.tolerance)
         if args.expect_different:
