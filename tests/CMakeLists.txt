@@ -153,9 +153,9 @@ foreach(bad
 endforeach()
 # The fused pair loop (liggghts-plugins/src/pair_gran_fused.h, the default) gives LIGGGHTS'
 # own loop's forces, torques and trajectories bit for bit: on a settled bed of two bead kinds,
-# each literal and net-force friction limit, and on the bed still shaken (collisions)
+# with each friction limit, on the bed still shaken (collisions), and on 2 ranks (ghost pairs)
 foreach(variant "settled|" "settled_net_friction|--var reduce on --var-b reduce on"
-                "shaken|--var settle 2000 --var-b settle 2000")
+                "shaken|--var settle 2000 --var-b settle 2000" "np2|--np 2")
   string(REPLACE "|" ";" parts "${variant}")
   list(GET parts 0 name)
   list(GET parts 1 vars)
