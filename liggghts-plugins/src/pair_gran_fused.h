@@ -22,7 +22,7 @@
     not evaluate (energy tracking, heating, limitForce, absolute_damping, tangential_damping
     off, rigid bodies, multicontact, fix insert/stream/predefined, compute pair/gran/local,
     contact force storage, per-type masses), the stock path runs and the log says why.
-    The walls (fix wall/gran) keep the stock path: they are 1.5 % of the DEM's time.
+    The walls (fix wall/gran) keep the stock path: they are 7 % of the DEM's time.
 ------------------------------------------------------------------------- */
 
 #ifndef PAIR_GRAN_FUSED_H_
@@ -92,7 +92,6 @@ namespace PairStyles {
       // added its three shear values just now
       shearOffset_(parent->dnum_pair() - 3),
       fused_(true),
-      reported_(false),
       k_n(NULL), k_t(NULL), gamma_n(NULL), gamma_t(NULL), coeffFrict(NULL), stride_(0)
     {}
 
@@ -122,7 +121,7 @@ namespace PairStyles {
         why_ = normalOptions_.unsupported();
       else if (tangentialOptions_.unsupported())
         why_ = tangentialOptions_.unsupported();
-      reported_ = false;
+      reported_.clear();
     }
 
     virtual void init_granular()
@@ -182,15 +181,15 @@ namespace PairStyles {
       return NULL;
     }
 
-    // Once per setting, on screen and in the log: which path runs, and why the stock one.
+    // On screen and in the log, when it changes: which path runs, and why the stock one.
     void report(const char * why)
     {
-      if (reported_) return;
-      reported_ = true;
-      if (lmp_->comm->me != 0) return;
       const std::string line = why ? std::string("pair gran: contact path stock (") + why + ")\n"
                                    : std::string("pair gran: contact path fused (hooke/stiffness, tangential "
                                                  "history, cohesion vdw in one pass)\n");
+      if (line == reported_) return;
+      reported_ = line;
+      if (lmp_->comm->me != 0) return;
       if (lmp_->screen) fputs(line.c_str(), lmp_->screen);
       if (lmp_->logfile) fputs(line.c_str(), lmp_->logfile);
     }
@@ -460,7 +459,7 @@ namespace PairStyles {
     int shearOffset_;
     bool fused_;        // contact_path fused
     std::string why_;   // a setting the fused loop does not evaluate, or empty
-    bool reported_;
+    std::string reported_;  // the last line report() printed
     double ** k_n;      // the registry's matrices, as the stock models read them
     double ** k_t;
     double ** gamma_n;
