@@ -215,7 +215,7 @@ namespace ContactModels {
       const double Fn = touchingForce(sidata);
       if (Fn == 0.0) return;
 
-      if (tangentialReduce_) sidata.Fn = frictionNormalForce(sidata.Fn, Fn);
+      sidata.Fn = frictionNormalForce(sidata.Fn, Fn);  // the normal force friction takes
       if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
       apply(sidata, sidata.en, Fn, i_forces, j_forces);
     }
@@ -248,14 +248,11 @@ namespace ContactModels {
     inline bool acts(int itype, int jtype) const { return laws[itype * typeStride + jtype].active(); }
 
     // The attraction of a touching pair or wall contact (gap below the floor), 0 where the
-    // cut-off drops it; effRadius, where given, is the contact's R* (effectiveRadius). The hot path of a dense bed: no division beyond R*, no square root.
+    // cut-off drops it. The hot path of a dense bed: no division beyond R*, no square root.
     inline double touchingForce(const SurfacesCloseData & d) const
     {
-      return touchingForce(d, effectiveRadius(d));
-    }
-    inline double touchingForce(const SurfacesCloseData & d, double effRadius) const
-    {
       const cfddem::vdw::HamakerLaw & law = lawFor(d);
+      const double effRadius = effectiveRadius(d);
       if (neighbor->ago == 0)
         checkNeighborRange(law, effRadius, d.is_wall ? d.radi : d.radsum, d);
       if (!keeps(law, effRadius, 0.0, d)) return 0.0;
@@ -265,11 +262,8 @@ namespace ContactModels {
     // The attraction across a surface gap > 0, 0 where the cut-off drops it.
     inline double gapForce(const SurfacesCloseData & d, double gap) const
     {
-      return gapForce(d, gap, effectiveRadius(d));
-    }
-    inline double gapForce(const SurfacesCloseData & d, double gap, double effRadius) const
-    {
       const cfddem::vdw::HamakerLaw & law = lawFor(d);
+      const double effRadius = effectiveRadius(d);
       if (neighbor->ago == 0) checkNeighborRange(law, effRadius, d.is_wall ? d.radi : d.radsum, d);
       if (!keeps(law, effRadius, gap, d)) return 0.0;
       return law.force(effRadius, gap);
