@@ -306,19 +306,8 @@ namespace PairStyles {
             shear[0] = 0.0;
             shear[1] = 0.0;
             shear[2] = 0.0;
-            if (!attracts) continue;
-            if (computeflag)
-            {
-              const double relax_i = pg->relax(i);
-              for (int k = 0; k < 3; k++) f[3 * i + k] += relax_i * Fi[k];
-              if (newton_pair || j < nlocal)
-              {
-                const double relax_j = pg->relax(j);
-                for (int k = 0; k < 3; k++) f[3 * j + k] += relax_j * -Fi[k];
-              }
-            }
-            if (evflag)
-              pg->ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, Fi[0], Fi[1], Fi[2], delx, dely, delz);
+            if (attracts)
+              addPairForce(pg, f, NULL, i, j, Fi, NULL, NULL, delx, dely, delz, computeflag, newton_pair, nlocal, evflag);
             continue;
           }
 
@@ -427,28 +416,36 @@ namespace PairStyles {
           Fi[1] += Ft2;
           Fi[2] += Ft3;
 
-          // j's force is -Fi exactly: the stock sums the same terms negated, and rounding
-          // is symmetric in sign
-          if (computeflag)
-          {
-            const double relax_i = pg->relax(i);
-            for (int k = 0; k < 3; k++) f[3 * i + k] += relax_i * Fi[k];
-            torque[3 * i] += relax_i * (-cri * tor1);
-            torque[3 * i + 1] += relax_i * (-cri * tor2);
-            torque[3 * i + 2] += relax_i * (-cri * tor3);
-            if (newton_pair || j < nlocal)
-            {
-              const double relax_j = pg->relax(j);
-              for (int k = 0; k < 3; k++) f[3 * j + k] += relax_j * -Fi[k];
-              torque[3 * j] += relax_j * (-crj * tor1);
-              torque[3 * j + 1] += relax_j * (-crj * tor2);
-              torque[3 * j + 2] += relax_j * (-crj * tor3);
-            }
-          }
-          if (evflag)
-            pg->ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, Fi[0], Fi[1], Fi[2], delx, dely, delz);
+          const double Ti[3] = { -cri * tor1, -cri * tor2, -cri * tor3 };
+          const double Tj[3] = { -crj * tor1, -crj * tor2, -crj * tor3 };
+          addPairForce(pg, f, torque, i, j, Fi, Ti, Tj, delx, dely, delz, computeflag, newton_pair, nlocal, evflag);
         }
       }
+    }
+
+    // The pair's force on i and -F on j (exactly the stock's sum for j: the same terms
+    // negated, and rounding is symmetric in sign), the torques where given, as the stock's
+    // force_update and ev_tally_xyz do.
+    static inline void addPairForce(PairGran * pg, double * f, double * torque, int i, int j, const double * Fi,
+                                    const double * Ti, const double * Tj, double delx, double dely, double delz,
+                                    bool computeflag, int newton_pair, int nlocal, bool evflag)
+    {
+      if (computeflag)
+      {
+        const double relax_i = pg->relax(i);
+        for (int k = 0; k < 3; k++) f[3 * i + k] += relax_i * Fi[k];
+        if (torque)
+          for (int k = 0; k < 3; k++) torque[3 * i + k] += relax_i * Ti[k];
+        if (newton_pair || j < nlocal)
+        {
+          const double relax_j = pg->relax(j);
+          for (int k = 0; k < 3; k++) f[3 * j + k] += relax_j * -Fi[k];
+          if (torque)
+            for (int k = 0; k < 3; k++) torque[3 * j + k] += relax_j * Tj[k];
+        }
+      }
+      if (evflag)
+        pg->ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, Fi[0], Fi[1], Fi[2], delx, dely, delz);
     }
 
     LAMMPS * const lmp_;  // Granular keeps its Pointers private
