@@ -56,57 +56,66 @@ Foam::scalar readMinVoidage(const Foam::dictionary& dict)
     return v;
 }
 
-// Exchanges per-rank lists: send[proci] goes to rank proci; returns what
-// each rank sent here, concatenated, with the sender of each block in from;
-// bytesSent grows by the payload sent to other ranks.
-Foam::scalarList exchange
+// Exchanges per-rank lists: send[proci] goes to rank proci; received gets
+// what each rank sent here, this rank's block first, then the others' in rank
+// order, with the sender of each record in from; bytesSent grows by the
+// payload sent to other ranks. This rank's block is swapped in, not copied:
+// send[me] comes back holding the last interval's storage, to be cleared and
+// refilled.
+void exchange
 (
     Foam::List<Foam::DynamicList<Foam::scalar>>& send,
     const Foam::label stride,
-    Foam::labelList& from,
+    Foam::DynamicList<Foam::scalar>& received,
+    Foam::DynamicList<Foam::label>& from,
     Foam::scalar& bytesSent
 )
 {
     using namespace Foam;
     const label me = Pstream::myProcNo();
-    DynamicList<scalar> all;
-    DynamicList<label> origin;
-    auto append = [&](const UList<scalar>& block, const label proci)
-    {
-        all.append(block);
-        for (label k = 0; k < block.size()/stride; k++) origin.append(proci);
-    };
+    received.swap(send[me]);
+    from.clear();
+    from.reserve(received.size()/stride);
+    for (label k = 0; k < received.size()/stride; k++) from.append(me);
     if (!Pstream::parRun())
     {
-        append(send[me], me);
+        return;
     }
-    else
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(send, proci)
     {
-        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        forAll(send, proci)
+        if (proci != me && send[proci].size())
         {
-            if (proci != me && send[proci].size())
-            {
-                bytesSent += send[proci].size()*sizeof(scalar);
-                UOPstream os(proci, buffers);
-                os << static_cast<const UList<scalar>&>(send[proci]);
-            }
-        }
-        labelList recvSizes;
-        buffers.finishedSends(recvSizes);
-        append(send[me], me);
-        forAll(send, proci)
-        {
-            if (proci != me && recvSizes[proci])
-            {
-                UIPstream is(proci, buffers);
-                const scalarList block(is);
-                append(block, proci);
-            }
+            bytesSent += send[proci].size()*sizeof(scalar);
+            UOPstream os(proci, buffers);
+            os << static_cast<const UList<scalar>&>(send[proci]);
         }
     }
-    from.transfer(origin);
-    return scalarList(std::move(all));
+    labelList recvSizes;
+    buffers.finishedSends(recvSizes);
+    forAll(send, proci)
+    {
+        if (proci != me && recvSizes[proci])
+        {
+            UIPstream is(proci, buffers);
+            const scalarList block(is);
+            received.append(block);
+            for (label k = 0; k < block.size()/stride; k++) from.append(proci);
+        }
+    }
+}
+
+// Empties every rank's send list, keeping its storage, and reserves room
+// for n records of the given stride in this rank's own.
+void clearForRefill
+(
+    Foam::List<Foam::DynamicList<Foam::scalar>>& send,
+    const Foam::label n,
+    const Foam::label stride
+)
+{
+    for (auto& s : send) s.clear();
+    send[Foam::Pstream::myProcNo()].reserve(n*stride);
 }
 
 }
@@ -145,6 +154,8 @@ Foam::demCoupling::demCloud::demCloud
     search_(mesh_, polyMesh::FACE_PLANES),
     procBounds_(Pstream::nProcs()),
     cellOfId_(),
+    locatedAt_(),
+    locates_(0),
     voidfraction_
     (
         IOobject
@@ -158,6 +169,8 @@ Foam::demCoupling::demCloud::demCloud
         mesh_
     ),
     fields_(mesh_),
+    toCells_(Pstream::nProcs()),
+    toParticles_(Pstream::nProcs()),
     gasTaken_(Zero),
     gasPending_(Zero),
     particlesGiven_(Zero),
@@ -483,7 +496,8 @@ void Foam::demCoupling::demCloud::sendParticlesToCells()
 {
     const auto t0 = steadyClock::now();
     const cfddem::DemEngine& dem = *dem_;
-    List<DynamicList<scalar>> send(Pstream::nProcs());
+    List<DynamicList<scalar>>& send = toCells_;
+    clearForRefill(send, dem.nLocal(), recordSize);
     vector given(Zero);
     scalar mass = 0;
     const boundBox& own = procBounds_[Pstream::myProcNo()];
@@ -528,7 +542,7 @@ void Foam::demCoupling::demCloud::sendParticlesToCells()
         balance_.offRankSteps += balance_.lastOffRank;
     }
 
-    visitors_ = exchange(send, recordSize, visitorOrigin_, balance_.bytesSent);
+    exchange(send, recordSize, visitors_, visitorOrigin_, balance_.bytesSent);
     time_.exchange += secondsSince(t0);
 }
 
@@ -537,15 +551,21 @@ void Foam::demCoupling::demCloud::locate()
     const auto t0 = steadyClock::now();
     const label n = visitors_.size()/recordSize;
     visitorCell_.setSize(n);
-    Map<label> cells(2*n + 1);
+    const label last = locates_++;
     for (label k = 0; k < n; k++)
     {
         const scalar* rec = &visitors_[k*recordSize];
         const point c(vec(rec + X));
         const label id = label(rec[ID]);
-        // Walk from last step's cell; the octree where there is none (a
-        // particle new to this rank) or the walk fails.
-        const label seed = cellOfId_.lookup(id, -1);
+        if (id >= cellOfId_.size())
+        {
+            const label size = max(id + 1, 2*cellOfId_.size());
+            cellOfId_.setSize(size, -1);
+            locatedAt_.setSize(size, -1);
+        }
+        // Walk from the cell of the last locate; the octree where there is
+        // none (a particle new to this rank) or the walk fails.
+        const label seed = locatedAt_[id] == last ? cellOfId_[id] : -1;
         label celli = seed >= 0 ? search_.findCell(c, seed, false) : -1;
         if (celli < 0)
         {
@@ -554,10 +574,10 @@ void Foam::demCoupling::demCloud::locate()
         visitorCell_[k] = celli;
         if (celli >= 0)
         {
-            cells.set(id, celli);
+            cellOfId_[id] = celli;
+            locatedAt_[id] = locates_;
         }
     }
-    cellOfId_.transfer(cells);
     time_.locate += secondsSince(t0);
 }
 
@@ -627,7 +647,8 @@ void Foam::demCoupling::demCloud::computeForces
     const label nCells = mesh_.nCells();
     scalarField Ksum(nCells, Zero);
     vectorField KvSum(nCells, Zero), dragSum(nCells, Zero), Jsum(nCells, Zero);
-    List<DynamicList<scalar>> replies(Pstream::nProcs());
+    List<DynamicList<scalar>>& replies = toParticles_;
+    clearForRefill(replies, visitorCell_.size(), replySize);
     forAll(visitorCell_, k)
     {
         const label c = visitorCell_[k];
@@ -683,8 +704,8 @@ void Foam::demCoupling::demCloud::computeForces
     time_.forces += secondsSince(t0);
 
     t0 = steadyClock::now();
-    labelList from;
-    const scalarList back(exchange(replies, replySize, from, balance_.bytesSent));
+    exchange(replies, replySize, replies_, replyOrigin_, balance_.bytesSent);
+    const DynamicList<scalar>& back = replies_;
     cfddem::DemEngine& dem = *dem_;
     boolList answered(dem.nLocal(), false);
     for (label k = 0; k < back.size()/replySize; k++)

@@ -48,7 +48,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "volFields.H"
-#include "Map.H"
+#include "DynamicList.H"
 #include "OFstream.H"
 #include "PtrList.H"
 #include "boundBox.H"
@@ -128,17 +128,30 @@ private:
         //- Bounds of every rank's mesh, for the many-to-many exchange
         List<boundBox> procBounds_;
 
-        //- Centre cell of each particle (by DEM id) at the last locate: the
-        //  seed of the next search
-        Map<label> cellOfId_;
+        //- Centre cell of each particle (by DEM id) at the last locate, the
+        //  seed of the next search, valid where locatedAt_ holds the number
+        //  of that locate (locates_): dense by id, so that no table is built
+        //  and freed every interval
+        labelList cellOfId_;
+        labelList locatedAt_;
+        label locates_;
 
         volScalarField voidfraction_;
         couplingFields fields_;
 
         //- Particles that visit this rank, stride recordSize: x v r J index id
-        scalarList visitors_;
-        labelList visitorOrigin_;
+        DynamicList<scalar> visitors_;
+        DynamicList<label> visitorOrigin_;
         labelList visitorCell_;
+
+        //- The exchanges' buffers (per destination rank, and the replies
+        //  received), kept from one interval to the next: built anew, their
+        //  growth and first touch of fresh pages cost as much as the rest of
+        //  the coupling on one rank
+        List<DynamicList<scalar>> toCells_;
+        List<DynamicList<scalar>> toParticles_;
+        DynamicList<scalar> replies_;
+        DynamicList<label> replyOrigin_;
 
         //- Momentum (N s) bookkeeping of SPEC section 4 over the run
         vector gasTaken_, gasPending_, particlesGiven_;
