@@ -58,25 +58,32 @@ Foam::scalar readMinVoidage(const Foam::dictionary& dict)
 
 // Exchanges per-rank lists: send[proci] goes to rank proci; received gets
 // what each rank sent here, this rank's block first, then the others' in rank
-// order, with the sender of each record in from; bytesSent grows by the
-// payload sent to other ranks. This rank's block is swapped in, not copied:
-// send[me] comes back holding the last interval's storage, to be cleared and
-// refilled.
+// order, with the sender of each record in from (where given); bytesSent
+// grows by the payload sent to other ranks. This rank's block is swapped in,
+// not copied: send[me] comes back holding the last interval's storage, to be
+// cleared and refilled.
 void exchange
 (
     Foam::List<Foam::DynamicList<Foam::scalar>>& send,
     const Foam::label stride,
     Foam::DynamicList<Foam::scalar>& received,
-    Foam::DynamicList<Foam::label>& from,
+    Foam::DynamicList<Foam::label>* from,
     Foam::scalar& bytesSent
 )
 {
     using namespace Foam;
     const label me = Pstream::myProcNo();
+    auto addSender = [&](const label nRecords, const label proci)
+    {
+        if (from) for (label k = 0; k < nRecords; k++) from->append(proci);
+    };
     received.swap(send[me]);
-    from.clear();
-    from.reserve(received.size()/stride);
-    for (label k = 0; k < received.size()/stride; k++) from.append(me);
+    if (from)
+    {
+        from->clear();
+        from->reserve(received.size()/stride);
+    }
+    addSender(received.size()/stride, me);
     if (!Pstream::parRun())
     {
         return;
@@ -100,7 +107,7 @@ void exchange
             UIPstream is(proci, buffers);
             const scalarList block(is);
             received.append(block);
-            for (label k = 0; k < block.size()/stride; k++) from.append(proci);
+            addSender(block.size()/stride, proci);
         }
     }
 }
@@ -542,7 +549,7 @@ void Foam::demCoupling::demCloud::sendParticlesToCells()
         balance_.offRankSteps += balance_.lastOffRank;
     }
 
-    exchange(send, recordSize, visitors_, visitorOrigin_, balance_.bytesSent);
+    exchange(send, recordSize, visitors_, &visitorOrigin_, balance_.bytesSent);
     time_.exchange += secondsSince(t0);
 }
 
@@ -704,7 +711,7 @@ void Foam::demCoupling::demCloud::computeForces
     time_.forces += secondsSince(t0);
 
     t0 = steadyClock::now();
-    exchange(replies, replySize, replies_, replyOrigin_, balance_.bytesSent);
+    exchange(replies, replySize, replies_, nullptr, balance_.bytesSent);
     const DynamicList<scalar>& back = replies_;
     cfddem::DemEngine& dem = *dem_;
     boolList answered(dem.nLocal(), false);

@@ -151,7 +151,6 @@ private:
         List<DynamicList<scalar>> toCells_;
         List<DynamicList<scalar>> toParticles_;
         DynamicList<scalar> replies_;
-        DynamicList<label> replyOrigin_;
 
         //- Momentum (N s) bookkeeping of SPEC section 4 over the run
         vector gasTaken_, gasPending_, particlesGiven_;
