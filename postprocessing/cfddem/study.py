@@ -13,16 +13,20 @@ H, superficial velocity U_g and Bond number (SPEC section 2, from ``analysis.jso
 ``--U`` picks the velocity of Figures 5, 6, 8, 10; where the preferred one is absent the highest
 present is used. ``study.json`` has the table of runs.
 
-``--table`` prints the table in Markdown too (pressure drop over the beads' weight, mean speed,
-emulsion peak, bubble size and rise per band with 95 % CIs, event counts). An analysis.json of
-before the bed's weight was recorded is analysed again from its run's HDF5 file.
+``--table`` prints the table in Markdown too (the window analysed, pressure drop over the
+beads' weight, mean speed, emulsion peak, bubble size and rise per band with 95 % CIs, event
+counts). An analysis.json of before the bed's weight was recorded is analysed again from its
+run's HDF5 file. A run analysed here starts at ``--from`` where given, else at its start (as
+Allrun's own analysis). Runs analysed over different windows (one re-analysed after its
+start-up, one still running) are named in a warning: their figures are not alike.
 
-    cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR] [--table]
+    cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR] [--table] [--trends] [--from S]
 """
 import argparse
 import glob
 import json
 import os
+import sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -36,8 +40,9 @@ ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
 
 
-def collect_runs(study):
-    """(sub-folder name, analysis summary) of each run of the study folder."""
+def collect_runs(study, start_time=0.0):
+    """(sub-folder name, analysis summary) of each run of the study folder; a run without a
+    usable analysis.json is analysed from ``start_time``."""
     if not os.path.isdir(study):
         raise AnalysisInputError(study, "no such study folder")
     runs = []
@@ -51,7 +56,8 @@ def collect_runs(study):
         summary = _read_summary(json_path)
         # analysed again where missing, or written before the bed's weight was kept
         if candidates and (summary is None or "bed_weight_per_area" not in summary.get("run", {})):
-            analyse_to_folder(candidates[0], os.path.dirname(json_path), plots=False)
+            analyse_to_folder(candidates[0], os.path.dirname(json_path), start_time=start_time,
+                              plots=False)
             summary = _read_summary(json_path)
         elif summary is None and not os.path.isfile(json_path):
             continue
@@ -103,6 +109,7 @@ def study_table(runs):
             "run": name, "hamaker_constant": run["hamaker_constant"],
             "hamaker_slot": run.get("hamaker_slot"), "hamaker_wall": run.get("hamaker_wall"),
             "superficial_velocity": run["superficial_velocity"], "bond_number": run["bond_number"],
+            "analysed_from": run.get("start_time"), "analysed_to": run.get("end_time"),
             "normal_stiffness": run.get("normal_stiffness"), "friction_limit": run.get("friction_limit"),
             "real_stiffness": run.get("real_stiffness"),
             "bond_number_effective": run.get("bond_number_effective"),
@@ -125,18 +132,20 @@ def study_table(runs):
 
 
 def markdown_table(table):
-    """The study's table for a README: per run (by U_g, then Bo) the pressure drop over the
+    """The study's table for a README: per run (by U_g, then Bo) the window analysed, the pressure drop over the
     weight and the share the walls carry, the mean speed, the emulsion peak, the bubble diameter and rise velocity per band
     (mean +- 95 % CI) and the coalescence and break-up counts."""
     def value(x, scale=1.0, spec=".3g"):
         return "-" if x is None else format(x * scale, spec)
 
-    lines = ["| run | Bo | U_g (m/s) | pressure drop / W | walls carry / W | mean speed (m/s) | "
-             "emulsion peak | D per band (mm, 95 % CI) | rise per band (m/s) | coal. / break-ups |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| run | Bo | U_g (m/s) | analysed (s) | pressure drop / W | walls carry / W | "
+             "mean speed (m/s) | emulsion peak | D per band (mm, 95 % CI) | rise per band (m/s) | "
+             "coal. / break-ups |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in sorted(table, key=lambda r: (r["superficial_velocity"], r["bond_number"])):
         lines.append(
             f"| {row['run']} | {row['bond_number']:.0f} | {row['superficial_velocity']:.2f} | "
+            f"{analysed_window(row)} | "
             f"{value(row['pressure_drop_over_weight'], spec='.2f')} | "
             f"{value(row['walls_carry'], spec='.3f')} | "
             f"{value(row['mean_particle_speed'], spec='.3f')} | "
@@ -145,6 +154,26 @@ def markdown_table(table):
             f"{format_bands(row['bubble_rise_velocity'], 1.0, '.2f')} | "
             f"{row['coalescences']} / {row['breakups']} |")
     return "\n".join(lines)
+
+
+def analysed_window(row):
+    """The run's analysed window as ``from-to`` in s (``-`` where the analysis.json predates it)."""
+    if row["analysed_from"] is None or row["analysed_to"] is None:
+        return "-"
+    return f"{row['analysed_from']:.3g}-{row['analysed_to']:.3g}"
+
+
+def mixed_windows_warning(table):
+    """A warning naming every run's window where the runs were analysed over different windows
+    (to 1 ms); None where they share one."""
+    windows = {tuple(None if t is None else round(t, 3) for t in (row["analysed_from"], row["analysed_to"]))
+               for row in table}
+    if len(windows) < 2:
+        return None
+    named = ", ".join(f"{row['run']} {analysed_window(row)} s" for row in table)
+    return (f"cfdDemStudyPlots: warning: the runs were analysed over different windows ({named}); "
+            "their figures compare unlike spans (a run still running, or one analysed with another "
+            "--start: cfdDemAnalyse <run> --start <s> gives them one)")
 
 
 def _save(fig, path):
@@ -249,10 +278,13 @@ def main(argv=None):
     parser.add_argument("--trends", action="store_true",
                         help="also the paper's trend quantities with their 95 %% CIs (SPEC section 6) "
                              "at --U from each run's HDF5 file: trends.json and a Markdown table")
-    parser.add_argument("--from", dest="t_from", type=float, default=0.5,
-                        help="start of the trends' time series (s, default 0.5: after the start-up)")
+    parser.add_argument("--from", dest="t_from", type=float, default=None,
+                        help="start of the trends' time series (s, default 0.5: after the start-up) "
+                             "and of the analyses of runs without an analysis.json (default: "
+                             "their start)")
     args = parser.parse_args(argv)
-    runs = collect_runs(args.study)
+    runs = collect_runs(args.study, 0.0 if args.t_from is None else args.t_from)
+    t_from = 0.5 if args.t_from is None else args.t_from
     if args.U is not None and not at_velocity(runs, args.U):
         present = sorted({s["run"]["superficial_velocity"] for _, s in runs})
         raise AnalysisInputError(args.study, f"no run at U_g = {args.U} m/s (present: {present})")
@@ -260,12 +292,16 @@ def main(argv=None):
     os.makedirs(out_dir, exist_ok=True)
     made = study_plots(runs, out_dir, args.U)
     table = study_table(runs)
+    warning = mixed_windows_warning(table)
+    if warning:
+        print(warning, file=sys.stderr)
     write_json({"format": "cfdDem-study-1",
                 "figures": {k: {"superficial_velocity": u, "file": os.path.basename(p)} for k, (u, p) in made.items()},
                 "runs": table,
                 "units": {"hamaker_constant": "J", "hamaker_slot": "J (beads-slot faces; null: not recorded)",
                           "hamaker_wall": "J (beads-side walls and distributor; null: not recorded)",
                           "superficial_velocity": "m/s", "bond_number": "-",
+                          "analysed_from": "s (null: not recorded)", "analysed_to": "s (null: not recorded)",
                           "normal_stiffness": "N/m (null: not recorded)",
                           "friction_limit": "contact | net (null: not recorded)",
                           "real_stiffness": "N/m (stiffness-consistent cohesion; null: off)",
@@ -286,7 +322,7 @@ def main(argv=None):
         print(markdown_table(table))
     if args.trends:
         velocity = pick_velocity(runs, 0.9 if args.U is None else args.U)
-        rows = [(name, run_trends(load_run(summary["run"]["source"]), summary, args.t_from))
+        rows = [(name, run_trends(load_run(summary["run"]["source"]), summary, t_from))
                 for name, summary in runs
                 if abs(summary["run"]["superficial_velocity"] - velocity) < 1e-6]
         write_json({"format": "cfdDem-trends-1", "superficial_velocity": velocity,
@@ -297,6 +333,6 @@ def main(argv=None):
                               "wall_vertical_velocity": "m/s [mean, CI]",
                               "event_ratio": "- [ratio, low, high]"}},
                    os.path.join(out_dir, "trends.json"))
-        print(f"trends at U_g = {velocity} m/s from t = {args.t_from} s (trends.json):")
+        print(f"trends at U_g = {velocity} m/s from t = {t_from} s (trends.json):")
         print(markdown_trends(rows))
     return 0

@@ -2,6 +2,7 @@
 velocity each figure uses, and the figures (paper Figures 5, 6, 8, 10)."""
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -90,8 +91,8 @@ class StudyPlots(unittest.TestCase):
         self.assertIn("pressure drop / W", rows[0])
         by_run = {line.split("|")[1].strip(): line.split("|") for line in rows[1:]}
         self.assertEqual(by_run["CSB45_U09"][2].strip(), "94")           # Bo
-        self.assertAlmostEqual(float(by_run["SB20_U09"][4]), 1000.0 / WEIGHT, delta=0.02 * 1000.0 / WEIGHT)
-        self.assertEqual(by_run["SB20_U09"][5].strip(), "-")                # no wall forces written
+        self.assertAlmostEqual(float(by_run["SB20_U09"][5]), 1000.0 / WEIGHT, delta=0.02 * 1000.0 / WEIGHT)
+        self.assertEqual(by_run["SB20_U09"][6].strip(), "-")                # no wall forces written
         order = [line.split("|")[1].strip() for line in rows[1:]]
         self.assertEqual(order[0], "CSB30_U06")                          # by U_g, then Bo
 
@@ -106,6 +107,44 @@ class StudyPlots(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(path) as f:
             self.assertAlmostEqual(json.load(f)["run"]["bed_weight_per_area"], WEIGHT, delta=1e-9 * WEIGHT)
+
+    def test_analysis_windows_are_stated_and_mixed_ones_named(self):
+        # a study whose runs were analysed over different windows (a run re-analysed after its
+        # start-up, one analysed here from --from, the others from their start): the table says
+        # each run's window and the command names the runs that differ
+        study = os.path.join(self.tmp.name, "windows")
+        shutil.copytree(self.study, study)
+        analysed = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                   os.path.join(study, "CSB30_U09"), "--start", "0.2"],
+                                  capture_output=True, text=True, timeout=600)
+        self.assertEqual(analysed.returncode, 0, analysed.stderr)
+        os.remove(os.path.join(study, "SB20_U09", "postProcessing", "analysis", "analysis.json"))
+        result = study_cli(study, "--table", "--from", "0.1")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(study, "study.json")) as f:
+            rows = {row["run"]: row for row in json.load(f)["runs"]}
+        end = 4.999                                      # the synthetic series' last time
+        self.assertAlmostEqual(rows["CSB30_U09"]["analysed_from"], 0.2)
+        self.assertAlmostEqual(rows["SB20_U09"]["analysed_from"], 0.1)   # analysed here, from --from
+        self.assertEqual(rows["CSB45_U09"]["analysed_from"], 0.0)
+        for row in rows.values():
+            self.assertAlmostEqual(row["analysed_to"], end, places=6)
+        table = [line.split("|") for line in result.stdout.splitlines() if line.startswith("| ")]
+        column = [cell.strip() for cell in table[0]].index("analysed (s)")
+        by_run = {line[1].strip(): line[column].strip() for line in table[1:]}
+        self.assertEqual(by_run["CSB30_U09"], "0.2-5")
+        self.assertEqual(by_run["SB20_U09"], "0.1-5")
+        self.assertEqual(by_run["CSB45_U09"], "0-5")
+        warning = [line for line in result.stderr.splitlines() if "warning" in line]
+        self.assertEqual(len(warning), 1, result.stderr)
+        self.assertIn("different windows", warning[0])
+        for name, window in (("CSB30_U09", "0.2-5 s"), ("SB20_U09", "0.1-5 s"), ("CSB45_U09", "0-5 s")):
+            self.assertIn(f"{name} {window}", warning[0])
+
+    def test_one_window_gives_no_warning(self):
+        result = study_cli(self.study, "--out", os.path.join(self.tmp.name, "one_window"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertNotIn("warning", result.stderr)
 
     def test_trends_table_and_json(self):
         out = os.path.join(self.tmp.name, "trends")
