@@ -32,6 +32,7 @@ import validation  # noqa: E402
 from cfddem.bed_height import settled_height  # noqa: E402
 from cfddem.bubbles import detect_frames  # noqa: E402
 from cfddem.run import load_run  # noqa: E402
+from cfddem.slugs import slugging  # noqa: E402
 from cfddem.trends import block_mean, circulates, particle_series, velocity_across_width  # noqa: E402
 from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
 
@@ -89,6 +90,12 @@ def main():
               f"wall to wall (mm/s): " + " ".join(f"{1e3 * m:+.0f}" for m in means))
     print(f"# V8{args.tag} windows with the middle strip rising and both wall strips falling: "
           f"{sum(circulates(m) for _, _, m in windows)} of {len(windows)}")
+    # a bed can pass the checks while it slugs part of the time: not a check, what it does
+    slugs = slugging(run, args.t_from)
+    print(f"# V8{args.tag} slugs: {slugs['fraction']:.2f} of {slugs['n_snapshots']} gas snapshots have a "
+          f"slab over a void across {slugs['span']:.0%} of the width" + ("" if slugs["void_top_mean"] is None else
+          f" (the void's top at {1e3 * slugs['void_top_mean']:.0f} mm on average, at most "
+          f"{1e3 * slugs['void_top_max']:.0f} mm)"))
     validation.report(f"V8_bubbles{args.tag}", bubbly, args.min_bubbly, 0.0,
                       rel_error=max(0.0, 1.0 - bubbly / args.min_bubbly))
     validation.report(f"V8_rise_in_centre{args.tag}", up - up_ci, 0.0, 0.0,
