@@ -132,9 +132,10 @@ def study_table(runs):
 
 
 def markdown_table(table):
-    """The study's table for a README: per run (by U_g, then Bo) the window analysed, the pressure drop over the
-    weight and the share the walls carry, the mean speed, the emulsion peak, the bubble diameter and rise velocity per band
-    (mean +- 95 % CI) and the coalescence and break-up counts."""
+    """The study's table for a README: per run (by U_g, then Bo) the window analysed, the
+    pressure drop over the weight and the share the walls carry, the mean speed, the emulsion
+    peak, the bubble diameter and rise velocity per band (mean +- 95 % CI) and the coalescence
+    and break-up counts."""
     def value(x, scale=1.0, spec=".3g"):
         return "-" if x is None else format(x * scale, spec)
 
