@@ -17,6 +17,7 @@ from .bed_surface import bed_surface, mark_bands, probe_in_bed
 from .frequency import dominant_frequency
 from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
+from .trends import trend_series
 from .voidage_pdf import analyse_voidage_pdf
 from .weight_budget import format_budget, weight_budget
 
@@ -65,6 +66,10 @@ UNITS = {
                      " + gas_weight_over_weight + balance_residual",
     "weight_budget.walls_carry": "- (each wall's upward force on the beads / their weight)",
     "weight_budget.window_start": "s", "weight_budget.window_end": "s",
+    "trend_series": "the series of cfdDemStudyPlots --trends, from start_time: gas_time and "
+                    "particle_time s, emulsion_voidage - (per gas snapshot with emulsion), "
+                    "mean_particle_speed, centre_vertical_velocity and wall_vertical_velocity "
+                    "m/s (per particle snapshot, the beads in the bed)",
 }
 
 
@@ -84,6 +89,7 @@ class Analysis:
     pressure_mean: float
     budget: dict
     surface: dict
+    series: dict
 
     def run_summary(self):
         run = self.run
@@ -132,6 +138,7 @@ class Analysis:
                 "pressure_drop": dict(mean=self.pressure_mean, over_weight=self.pressure_over_weight(),
                                       **self.spectrum.summary()),
                 "weight_budget": self.budget,
+                "trend_series": self.series,
                 "units": UNITS}
 
 
@@ -155,7 +162,7 @@ def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
                     bubble_analysis.diameter_statistics(tables, run.band_scale),
                     bubble_analysis.rise_statistics(tables, run.band_scale),
                     bubble_analysis.event_statistics(tables), spectrum, pressure_mean,
-                    weight_budget(run, start_time), surface)
+                    weight_budget(run, start_time), surface, trend_series(run, start_time))
 
 
 def write_json(data, path):

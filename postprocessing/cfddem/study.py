@@ -20,6 +20,10 @@ run's HDF5 file. A run analysed here starts at ``--from`` where given, else at i
 Allrun's own analysis). Runs analysed over different windows (one re-analysed after its
 start-up, one still running) are named in a warning: their figures are not alike.
 
+``--trends`` takes each run's time series from its analysis.json (``trend_series``), so a
+folder of analysis.json files alone makes the study (an archive: no HDF5 files needed); a
+run whose series start after ``--from`` is read from its HDF5 file.
+
     cfdDemStudyPlots <study folder> [--U M_PER_S] [--out DIR] [--table] [--trends] [--from S]
 """
 import argparse
@@ -34,7 +38,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from .analyse import analyse_to_folder, write_json  # noqa: E402
 from .run import AnalysisInputError, RUN_FILE_IN_CASE, load_run  # noqa: E402
-from .trends import format_bands, markdown_trends, ratio_interval, run_trends  # noqa: E402
+from .trends import format_bands, markdown_trends, ratio_interval, run_trends, trend_series  # noqa: E402
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
@@ -266,6 +270,23 @@ def study_plots(runs, out_dir, velocity=None):
     return made
 
 
+def series_for_trends(name, summary, t_from):
+    """A run's trend series from t_from: those its analysis.json keeps where they start by
+    then, else from its HDF5 file (an analysis.json of before they were kept, or analysed
+    from after t_from)."""
+    kept = summary.get("trend_series")
+    if kept is not None and kept["start_time"] <= t_from + 1e-9:
+        return kept
+    source = summary["run"]["source"]
+    if not os.path.isfile(source):
+        why = ("keeps no trend series (written before they were kept)" if kept is None else
+               f"keeps trend series from {kept['start_time']:.4g} s only")
+        raise AnalysisInputError(source, f"run {name}: needed for the trends from {t_from:.4g} s, "
+                                         f"since its analysis.json {why}; rerun cfdDemAnalyse "
+                                         f"--start {t_from:.4g} on the run, or give a later --from")
+    return trend_series(load_run(source), t_from)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="cfdDemStudyPlots", description="the paper's figures "
                                      "from the runs of a study folder")
@@ -278,7 +299,8 @@ def main(argv=None):
                         help="also print the table of runs in Markdown (for a README)")
     parser.add_argument("--trends", action="store_true",
                         help="also the paper's trend quantities with their 95 %% CIs (SPEC section 6) "
-                             "at --U from each run's HDF5 file: trends.json and a Markdown table")
+                             "at --U: trends.json and a Markdown table (from each run's analysis.json, "
+                             "or its HDF5 file where the analysis.json's series start after --from)")
     parser.add_argument("--from", dest="t_from", type=float, default=None,
                         help="start of the trends' time series (s, default 0.5: after the start-up) "
                              "and of the analyses of runs without an analysis.json (default: "
@@ -323,7 +345,7 @@ def main(argv=None):
         print(markdown_table(table))
     if args.trends:
         velocity = pick_velocity(runs, 0.9 if args.U is None else args.U)
-        rows = [(name, run_trends(load_run(summary["run"]["source"]), summary, t_from))
+        rows = [(name, run_trends(series_for_trends(name, summary, t_from), summary, t_from))
                 for name, summary in runs
                 if abs(summary["run"]["superficial_velocity"] - velocity) < 1e-6]
         write_json({"format": "cfdDem-trends-1", "superficial_velocity": velocity,

@@ -44,18 +44,20 @@ def ratio_interval(coalescences, breakups, confidence=CONFIDENCE):
 
 
 def emulsion_voidage_series(run, start_time):
-    """Per gas snapshot from start_time: the mean voidage of the cells above the plate that
-    are emulsion (voidage below EMULSION_VOIDAGE_BELOW)."""
+    """(times, values) per gas snapshot from start_time: the mean voidage of the cells above
+    the plate that are emulsion (voidage below EMULSION_VOIDAGE_BELOW); a snapshot without
+    emulsion is left out."""
     above = run.grid.z >= 0.0
-    series = []
+    times, series = [], []
     for k, time in enumerate(run.snapshot_time):
         if time < start_time:
             continue
         eps = np.asarray(run.voidage[k])[above]
         dense = eps[np.isfinite(eps) & (eps < EMULSION_VOIDAGE_BELOW)]
         if dense.size:
+            times.append(float(time))
             series.append(float(dense.mean()))
-    return series
+    return times, series
 
 
 def bed_snapshots(run, start_time):
@@ -68,18 +70,46 @@ def bed_snapshots(run, start_time):
 
 
 def particle_series(run, start_time):
-    """Per particle snapshot from start_time: (mean particle speed, mean vertical velocity
-    of the beads in the bed in the centre (the middle half of the width), the same at the
-    walls (the outer quarters)); the bed: the beads below the height of BED_SHARE of them."""
+    """Per particle snapshot from start_time: (time, mean particle speed, mean vertical
+    velocity of the beads in the bed in the centre (the middle half of the width), the same
+    at the walls (the outer quarters)); the bed: the beads below the height of BED_SHARE of
+    them."""
     width = run.width
-    speed, centre, walls = [], [], []
-    for _, p, in_bed in bed_snapshots(run, start_time):
+    times, speed, centre, walls = [], [], [], []
+    for time, p, in_bed in bed_snapshots(run, start_time):
+        times.append(float(time))
         speed.append(float(np.mean(np.linalg.norm(p.velocity, axis=1))))
         middle = np.abs(p.position[:, 0] - 0.5 * width) < 0.25 * width
         uz = p.velocity[:, 2]
         centre.append(float(np.mean(uz[in_bed & middle])))
         walls.append(float(np.mean(uz[in_bed & ~middle])))
-    return speed, centre, walls
+    return times, speed, centre, walls
+
+
+def trend_series(run, start_time):
+    """The time series the trends are made of, from start_time. analysis.json keeps them
+    (``trend_series``), so that a study's trends need only its runs' analysis.json files,
+    not their HDF5 files (an archived study, or runs of other machines)."""
+    gas_time, emulsion = emulsion_voidage_series(run, start_time)
+    particle_time, speed, centre, walls = particle_series(run, start_time)
+    return {"start_time": float(start_time), "gas_time": gas_time, "emulsion_voidage": emulsion,
+            "particle_time": particle_time, "mean_particle_speed": speed,
+            "centre_vertical_velocity": centre, "wall_vertical_velocity": walls}
+
+
+def series_from(series, start_time):
+    """The series of trend_series from start_time on (a later start than theirs drops the
+    early values); ValueError where they start after start_time."""
+    if series["start_time"] > start_time + 1e-9:
+        raise ValueError(f"the trend series start at {series['start_time']:.4g} s, after {start_time:.4g} s")
+    gas = [t >= start_time - 1e-9 for t in series["gas_time"]]
+    particle = [t >= start_time - 1e-9 for t in series["particle_time"]]
+    kept = {"start_time": float(start_time)}
+    for key, keep in (("gas_time", gas), ("emulsion_voidage", gas), ("particle_time", particle),
+                      ("mean_particle_speed", particle), ("centre_vertical_velocity", particle),
+                      ("wall_vertical_velocity", particle)):
+        kept[key] = [v for v, k in zip(series[key], keep) if k]
+    return kept
 
 
 def velocity_across_width(run, start_time, strips=7, window=0.1):
@@ -107,19 +137,20 @@ def circulates(strip_means):
     return strip_means[len(strip_means) // 2] > 0 and strip_means[0] < 0 and strip_means[-1] < 0
 
 
-def run_trends(run, summary, start_time, blocks=BLOCKS):
-    """The trend quantities of one run: a dict of (value, CI half-width) pairs, the event
-    ratio with its bounds, and the bands of A3 and A4 from its analysis summary."""
-    speed, centre, walls = particle_series(run, start_time)
+def run_trends(series, summary, start_time, blocks=BLOCKS):
+    """The trend quantities of one run from its trend_series (from start_time on): a dict of
+    (value, CI half-width) pairs, the event ratio with its bounds, and the bands of A3 and A4
+    from its analysis summary."""
+    series = series_from(series, start_time)
     events = summary["bubble_events"]
     ratio, low, high = ratio_interval(events["coalescences"], events["breakups"])
     return {"bond_number": summary["run"]["bond_number"],
             "hamaker_constant": summary["run"]["hamaker_constant"],
             "start_time": start_time,
-            "emulsion_voidage": block_mean(emulsion_voidage_series(run, start_time), blocks),
-            "mean_particle_speed": block_mean(speed, blocks),
-            "centre_vertical_velocity": block_mean(centre, blocks),
-            "wall_vertical_velocity": block_mean(walls, blocks),
+            "emulsion_voidage": block_mean(series["emulsion_voidage"], blocks),
+            "mean_particle_speed": block_mean(series["mean_particle_speed"], blocks),
+            "centre_vertical_velocity": block_mean(series["centre_vertical_velocity"], blocks),
+            "wall_vertical_velocity": block_mean(series["wall_vertical_velocity"], blocks),
             "coalescences": events["coalescences"], "breakups": events["breakups"],
             "event_ratio": (ratio, low, high),
             "bubble_diameter": summary["bubble_diameter"]["bands"],

@@ -7,12 +7,15 @@ import subprocess
 import tempfile
 import unittest
 
+import numpy as np
+
 import synthetic
 
 N_BEADS = 1000.0
 # the synthetic runs' weight per area: N beads of 580 um, 1556 kg/m^3 over the slot's x-y extent
 WEIGHT = N_BEADS * 1556.0 * 3.141592653589793 / 6 * 580e-6 ** 3 * 9.81 / (
     synthetic.N_COLUMNS * synthetic.CELL * synthetic.THICKNESS)
+ANALYSIS = os.path.join("postProcessing", "analysis", "analysis.json")
 RUNS = {"SB20_U09": (0.0, 0.9, 0.45), "CSB30_U09": (3.6e-19, 0.9, 0.50),
         "CSB45_U09": (9.7e-19, 0.9, 0.55), "CSB30_U06": (3.6e-19, 0.6, 0.48)}
 
@@ -156,6 +159,59 @@ class StudyPlots(unittest.TestCase):
             trends = json.load(f)
         self.assertEqual(trends["superficial_velocity"], 0.9)
         self.assertAlmostEqual(trends["runs"]["SB20_U09"]["emulsion_voidage"][0], synthetic.EMULSION, places=6)
+
+    def archive(self, name, runs):
+        """A copy of the study that keeps each run's analysis.json only (no HDF5 file)."""
+        archive = os.path.join(self.tmp.name, name)
+        for run in runs:
+            target = os.path.join(archive, run, ANALYSIS)
+            os.makedirs(os.path.dirname(target))
+            shutil.copy(os.path.join(self.study, run, ANALYSIS), target)
+        return archive
+
+    def test_trends_from_the_analysis_files_alone(self):
+        # an archived study (the runs' analysis.json, no HDF5 files) has the trends of its runs:
+        # those of a study whose analysis.json files keep no series, read from the HDF5 files
+        archive = self.archive("archive", RUNS)
+        from_h5 = os.path.join(self.tmp.name, "from_h5")
+        shutil.copytree(self.study, from_h5)
+        for run in RUNS:
+            path = os.path.join(from_h5, run, ANALYSIS)
+            with open(path) as f:
+                old = json.load(f)
+            self.assertEqual(old["trend_series"]["start_time"], 0.0)
+            del old["trend_series"]
+            with open(path, "w") as f:
+                json.dump(old, f)
+        trends = {}
+        for study in (archive, from_h5):
+            result = study_cli(study, "--trends", "--from", "0.1")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(os.path.join(study, "trends.json")) as f:
+                trends[study] = json.load(f)["runs"]
+        self.assertEqual(sorted(trends[archive]), ["CSB30_U09", "CSB45_U09", "SB20_U09"])
+        for run, expected in trends[from_h5].items():
+            for key in ("emulsion_voidage", "mean_particle_speed", "centre_vertical_velocity",
+                        "wall_vertical_velocity"):
+                np.testing.assert_allclose(trends[archive][run][key], expected[key], rtol=1e-12, err_msg=key)
+        self.assertAlmostEqual(trends[archive]["SB20_U09"]["emulsion_voidage"][0], synthetic.EMULSION, places=6)
+
+    def test_trends_from_before_the_kept_series_need_the_run(self):
+        study = os.path.join(self.tmp.name, "late")
+        shutil.copytree(self.study, study)
+        analysed = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                   os.path.join(study, "CSB30_U09"), "--start", "0.2"],
+                                  capture_output=True, text=True, timeout=600)
+        self.assertEqual(analysed.returncode, 0, analysed.stderr)
+        # with its HDF5 file, the run's trends from 0.1 s are read from it
+        result = study_cli(study, "--trends", "--from", "0.1", "--out", os.path.join(study, "with_h5"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        # without it, the error names the run and what to do
+        os.remove(os.path.join(study, "CSB30_U09", "postProcessing", "cfdDem.h5"))
+        result = study_cli(study, "--trends", "--from", "0.1", "--out", os.path.join(study, "without"))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("run CSB30_U09: needed for the trends from 0.1 s, since its analysis.json keeps "
+                      "trend series from 0.2 s only; rerun cfdDemAnalyse --start 0.1", result.stderr)
 
     def test_unreadable_analysis_is_analysed_again(self):
         path = os.path.join(self.study, "SB20_U09", "postProcessing", "analysis", "analysis.json")

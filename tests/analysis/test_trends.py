@@ -13,7 +13,7 @@ from scipy import stats
 import synthetic
 from cfddem.run import load_run
 from cfddem.trends import (block_mean, circulates, markdown_trends, ratio_interval, run_trends,
-                           velocity_across_width)
+                           series_from, trend_series, velocity_across_width)
 
 
 class BlockMean(unittest.TestCase):
@@ -53,7 +53,8 @@ class RunTrends(unittest.TestCase):
                    "bubble_diameter": {"bands": [{"mean": 0.01, "ci95": 0.002}, {"mean": None, "ci95": None}]},
                    "bubble_rise_velocity": {"bands": [{"mean": 0.3, "ci95": None}]}}
         cls.loaded = load_run(path)
-        cls.trends = run_trends(cls.loaded, summary, 0.0)
+        cls.series = trend_series(cls.loaded, 0.0)
+        cls.trends = run_trends(cls.series, summary, 0.0)
 
     @classmethod
     def tearDownClass(cls):
@@ -79,10 +80,25 @@ class RunTrends(unittest.TestCase):
         summary = {"run": {"bond_number": 0.0, "hamaker_constant": 0.0},
                    "bubble_events": {"coalescences": 0, "breakups": 0},
                    "bubble_diameter": {"bands": []}, "bubble_rise_velocity": {"bands": []}}
-        late = run_trends(self.loaded, summary, 0.2)
+        late = run_trends(self.series, summary, 0.2)
         frames = [t for t in self.loaded.snapshot_time if t >= 0.2]
         drift = 0.01 * np.mean([round(t / 0.01) for t in frames])
         self.assertAlmostEqual(late["centre_vertical_velocity"][0], -0.4 / np.pi + drift, delta=0.02)
+        # series kept from 0 and cut at 0.2 s are those made from 0.2 s
+        self.assertEqual(series_from(self.series, 0.2), trend_series(self.loaded, 0.2))
+
+    def test_series_have_one_value_per_snapshot(self):
+        times = [float(t) for t in self.loaded.snapshot_time]
+        self.assertEqual(self.series["gas_time"], times)       # every synthetic snapshot has emulsion
+        self.assertEqual(self.series["particle_time"], times)  # and beads
+        for key in ("emulsion_voidage", "mean_particle_speed", "centre_vertical_velocity",
+                    "wall_vertical_velocity"):
+            self.assertEqual(len(self.series[key]), len(times), key)
+
+    def test_series_that_start_later_are_refused(self):
+        late = trend_series(self.loaded, 0.2)
+        with self.assertRaisesRegex(ValueError, "start at 0.2 s, after 0.1 s"):
+            series_from(late, 0.1)
 
     def test_velocity_across_width(self):
         # the synthetic beads: u_z = 0.2 cos(2 pi x / W) + 0.01 k at snapshot k, so a strip's

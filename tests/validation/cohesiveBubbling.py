@@ -64,7 +64,7 @@ def main():
     bubbly = np.mean([len(f.bubbles) > 0 for f in frames])
     per_frame = np.mean([len(f.bubbles) for f in frames])
 
-    _, centre, walls = particle_series(run, args.t_from)
+    _, _, centre, walls = particle_series(run, args.t_from)
     blocks = args.blocks if args.blocks is not None else max(3, min(10, len(centre) // 2))
     if len(centre) < 2 * blocks:
         validation.fail(f"{args.case}: {len(centre)} particle snapshots after t = {args.t_from} s;"
