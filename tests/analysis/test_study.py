@@ -116,11 +116,7 @@ class StudyPlots(unittest.TestCase):
         # start-up, one analysed here from --from, the others from their start): the table says
         # each run's window and the command names the runs that differ
         study = os.path.join(self.tmp.name, "windows")
-        shutil.copytree(self.study, study)
-        analysed = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
-                                   os.path.join(study, "CSB30_U09"), "--start", "0.2"],
-                                  capture_output=True, text=True, timeout=600)
-        self.assertEqual(analysed.returncode, 0, analysed.stderr)
+        self.copy_with_csb30_from(study, 0.2)
         os.remove(os.path.join(study, "SB20_U09", "postProcessing", "analysis", "analysis.json"))
         result = study_cli(study, "--table", "--from", "0.1")
         self.assertEqual(result.returncode, 0, result.stderr)
@@ -160,6 +156,14 @@ class StudyPlots(unittest.TestCase):
         self.assertEqual(trends["superficial_velocity"], 0.9)
         self.assertAlmostEqual(trends["runs"]["SB20_U09"]["emulsion_voidage"][0], synthetic.EMULSION, places=6)
 
+    def copy_with_csb30_from(self, study, start):
+        """A copy of the study whose CSB30_U09 is analysed again from `start` s."""
+        shutil.copytree(self.study, study)
+        analysed = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
+                                   os.path.join(study, "CSB30_U09"), "--start", str(start)],
+                                  capture_output=True, text=True, timeout=600)
+        self.assertEqual(analysed.returncode, 0, analysed.stderr)
+
     def archive(self, name, runs):
         """A copy of the study that keeps each run's analysis.json only (no HDF5 file)."""
         archive = os.path.join(self.tmp.name, name)
@@ -198,11 +202,7 @@ class StudyPlots(unittest.TestCase):
 
     def test_trends_from_before_the_kept_series_need_the_run(self):
         study = os.path.join(self.tmp.name, "late")
-        shutil.copytree(self.study, study)
-        analysed = subprocess.run(["/usr/bin/python3", os.path.join(synthetic.BIN, "cfdDemAnalyse"),
-                                   os.path.join(study, "CSB30_U09"), "--start", "0.2"],
-                                  capture_output=True, text=True, timeout=600)
-        self.assertEqual(analysed.returncode, 0, analysed.stderr)
+        self.copy_with_csb30_from(study, 0.2)
         # with its HDF5 file, the run's trends from 0.1 s are read from it
         result = study_cli(study, "--trends", "--from", "0.1", "--out", os.path.join(study, "with_h5"))
         self.assertEqual(result.returncode, 0, result.stderr)
