@@ -92,7 +92,7 @@ def main():
           f"{sum(circulates(m) for _, _, m in windows)} of {len(windows)}")
     # a bed can pass the checks while it slugs part of the time: not a check, what it does
     slugs = slugging(run, args.t_from)
-    print(f"# V8{args.tag} slugs: {slugs['fraction']:.2f} of {slugs['n_snapshots']} gas snapshots have a "
+    print(f"# V8{args.tag} slugs: {len(slugs['times'])} of {slugs['n_snapshots']} gas snapshots have a "
           f"slab over a void across {slugs['span']:.0%} of the width" + ("" if slugs["void_top_mean"] is None else
           f" (the void's top at {1e3 * slugs['void_top_mean']:.0f} mm on average, at most "
           f"{1e3 * slugs['void_top_max']:.0f} mm)"))
