@@ -6,6 +6,9 @@
 # from the last LIGGGHTS thermo row of <log> (its first column is the step), or with foam
 # from the last 'Time = <t>' line of an OpenFOAM solver's log (<total>: its endTime), as the coupled
 # run's "Progress:" lines do, and once more when it ends well; returns <pid>'s exit status.
+#   step_failed <label> <log>
+# A step that failed: says so on stderr with the last lines of its log (where the solver's
+# error is: a CI log or a cluster job's output then shows the cause), and exits 1.
 follow_progress() {
     local pid=$1 log=$2 total=$3 label=$4 kind=${5:-thermo} start=$SECONDS last=$SECONDS status=0
     report() {  # how far the log has got against the total, with the ETA
@@ -30,4 +33,10 @@ follow_progress() {
     wait "$pid" || status=$?
     [ "$status" = 0 ] && report
     return "$status"
+}
+
+step_failed() {
+    echo "$1 failed; the last lines of $2:" >&2
+    tail -n "${CFDDEM_FAILURE_LINES:-25}" "$2" 2> /dev/null | sed 's/^/    /' >&2
+    exit 1
 }
