@@ -19,10 +19,10 @@ HEADER = """# Region type :          patch inlet
 """
 
 
-def write_table(case, name, start, rows):
+def write_table(case, name, start, rows, file="surfaceFieldValue.dat"):
     folder = os.path.join(case, "postProcessing", name, start)
-    os.makedirs(folder)
-    with open(os.path.join(folder, "surfaceFieldValue.dat"), "w") as f:
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, file), "w") as f:
         f.write(HEADER)
         for t, p in rows:
             f.write(f"{t:.5f}\t{p}\n")
@@ -51,6 +51,21 @@ class ResumedRunTables(unittest.TestCase):
         self.assertEqual([round(x, 4) for x in t],
                          [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
         self.assertEqual(p, [1.0] * 5 + [2.0] * 6)               # 0.4275 is gone
+
+    def test_a_second_go_from_the_same_checkpoint_replaces_the_first(self):
+        # the resume from 0.4 s cut off at 0.45 s (value 2), then resumed from 0.4 s again to
+        # 1.0 s (value 4): OpenFOAM found 0.4/surfaceFieldValue.dat and wrote
+        # 0.4/surfaceFieldValue_0.4.dat
+        case = os.path.join(self.case, "twice")
+        write_table(case, "inletPressure", "0", [(0.1 * k, 1.0) for k in range(5)] + [(0.4275, 1.0)])
+        write_table(case, "inletPressure", "0.4", [(0.425, 2.0), (0.45, 2.0)])
+        write_table(case, "inletPressure", "0.4", [(0.4 + 0.1 * k, 4.0) for k in range(1, 7)],
+                    file="surfaceFieldValue_0.4.dat")
+        t, p, area = validation.patch_average(case, "inletPressure")
+        self.assertEqual([round(x, 4) for x in t],
+                         [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
+        self.assertEqual(p, [1.0] * 5 + [4.0] * 6)
+        self.assertAlmostEqual(area, 1.6704e-4)
 
     def test_a_run_never_resumed_reads_as_before(self):
         case = os.path.join(self.case, "single")
