@@ -37,6 +37,6 @@ follow_progress() {
 
 step_failed() {
     echo "$1 failed; the last lines of $2:" >&2
-    tail -n "${CFDDEM_FAILURE_LINES:-25}" "$2" 2> /dev/null | sed 's/^/    /' >&2
+    tail -n 25 "$2" 2> /dev/null | sed 's/^/    /' >&2
     exit 1
 }
