@@ -118,17 +118,22 @@ def velocity_across_width(run, start_time, strips=7, window=0.1):
     start_time: [(window start, window end, [mean per strip])], NaN for an empty strip.
     A circulation cell shows as opposite signs across the width within a window; a bed that
     moves up and down as a whole (slugs) as one sign across the width that changes from
-    window to window."""
+    window to window. A last window with fewer than half the snapshots of the fullest is left
+    out (a run's end on a window's start: its last snapshot alone)."""
     edges = np.linspace(0.0, run.width, strips + 1)
-    sums = {}
+    sums, snapshots = {}, {}
     for time, p, in_bed in bed_snapshots(run, start_time):
         strip = np.clip(np.searchsorted(edges, p.position[in_bed, 0], side="right") - 1, 0, strips - 1)
-        total, count = sums.setdefault(int(np.floor((time - start_time) / window + 1e-9)),
-                                       (np.zeros(strips), np.zeros(strips)))
+        w = int(np.floor((time - start_time) / window + 1e-9))
+        total, count = sums.setdefault(w, (np.zeros(strips), np.zeros(strips)))
         total += np.bincount(strip, weights=p.velocity[in_bed, 2], minlength=strips)
         count += np.bincount(strip, minlength=strips)
+        snapshots[w] = snapshots.get(w, 0) + 1
+    kept = sorted(sums)
+    if kept and 2 * snapshots[kept[-1]] < max(snapshots.values()):
+        kept.pop()
     return [(start_time + w * window, start_time + (w + 1) * window,
-             [float(t / c) if c else float("nan") for t, c in zip(*sums[w])]) for w in sorted(sums)]
+             [float(t / c) if c else float("nan") for t, c in zip(*sums[w])]) for w in kept]
 
 
 def circulates(strip_means):

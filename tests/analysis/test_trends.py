@@ -122,6 +122,12 @@ class RunTrends(unittest.TestCase):
         self.assertFalse(circulates([0.1] * strips))     # a bed rising as a whole
         self.assertFalse(circulates([-0.1] * strips))    # and falling
 
+    def test_a_last_window_of_one_snapshot_is_left_out(self):
+        # the synthetic snapshots every 0.01 s to 0.33 s: windows of 0.11 s hold 11, 11, 11
+        # and, from 0.33 s, the last snapshot alone
+        windows = velocity_across_width(self.loaded, 0.0, 7, 0.11)
+        self.assertEqual([round(start, 2) for start, _, _ in windows], [0.0, 0.11, 0.22])
+
     def test_markdown(self):
         table = markdown_trends([("SB20", self.trends)])
         row = table.splitlines()[2]
