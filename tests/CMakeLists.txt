@@ -129,8 +129,10 @@ foreach(kn 1000 2000 4000 16000)
   liggghts_test(contact_stiffness_steps_kn${kn} contact_stiffness.in --var material ${BED_MATERIAL} --var kn ${kn})
 endforeach()
 
-# np = 2 gives the serial forces and trajectories (to round-off)
-liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12)
+# np = 2 gives the serial forces and trajectories (to round-off), on a grid of 2 subdomains
+# (not two serial copies of a LIGGGHTS without MPI, which would agree bit for bit)
+liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 --tolerance 1e-12
+              --expect-output "1 by 1 by 1 MPI processor grid" --expect-output-b "2 by 1 by 1 MPI processor grid")
 # ... and so do 2 x 2 unequal subdomains (subdomain_cuts: the coupled runs' columns x bands;
 # the z cut in the falling packing, so that atoms cross it). A cut in z reorders the force
 # sums of the packed beads across it: any z split, the uniform 1 x 2 grid too, ends 2000
@@ -153,9 +155,11 @@ foreach(bad
 endforeach()
 # The fused pair loop (liggghts-plugins/src/pair_gran_fused.h, the default) gives LIGGGHTS'
 # own loop's forces, torques and trajectories bit for bit: on a settled bed of two bead kinds,
-# with each friction limit, on the bed still shaken (collisions), and on 2 ranks (ghost pairs)
+# with each friction limit, on the bed still shaken (collisions), and on 2 ranks (ghost pairs;
+# the grid 1 by 1 by 2, not two serial copies of a LIGGGHTS without MPI)
 foreach(variant "settled|" "settled_net_friction|--var reduce on --var-b reduce on"
-                "shaken|--var settle 2000 --var-b settle 2000" "np2|--np 2")
+                "shaken|--var settle 2000 --var-b settle 2000"
+                "np2|--np 2 --expect-output 1.by.1.by.2.MPI.processor.grid --expect-output-b 1.by.1.by.2.MPI.processor.grid")
   string(REPLACE "|" ";" parts "${variant}")
   list(GET parts 0 name)
   list(GET parts 1 vars)

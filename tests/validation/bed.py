@@ -11,6 +11,7 @@ step by step while the bed is packed, and V3's mean within V3's tolerance).
 V8 uses them for cohesive beds, which must not hang on their walls.
 """
 import argparse
+import math
 import os
 import re
 import sys
@@ -91,7 +92,18 @@ def main():
     given = log[-1][10:13]
     print(f"# V7: drag impulse given to the particles {given} N s; worst relative imbalance {worst:.3g}")
     validation.report(f"V7_momentum_balance{tag}", worst, 0.0, 1e-8, rel_error=worst)
-    counts = beads(args.case)[0]   # every particle snapshot of the HDF5 file
+    counts, mass = beads(args.case)[:2]   # every particle snapshot of the HDF5 file
+    # ... and it balances momentum that is there: the beads' upward drag impulse over the run
+    # against their weight m g over the same time. A fluidized bed's weight is carried by the
+    # gas: by the drag alone with model B, by the drag (about eps of it) and the pressure-
+    # gradient force (1 - eps) with model A; the packed start's drag is above it, a lifted bed
+    # falling back below it (model A, the ci bed at 0.6 m/s: 1.2 over 0.01 s, 0.62 over
+    # 0.05 s). Within a factor 3 either way, so that no drag, drag pointing down, or drag off
+    # by an order of magnitude fails.
+    carried = (log[-1][12] - log[0][12]) / (mass * G * (t_end - log[0][0]))
+    print(f"# V7: the beads' drag impulse over their weight x time: {carried:.3g}")
+    validation.report(f"V7_drag_carries_bed{tag}", carried, 1.0, math.log(3.0),
+                      rel_error=abs(math.log(carried)) if carried > 0 else math.inf)
     lost = max(abs(c - counts[0]) for c in counts)
     validation.report(f"V7_particle_count{tag}", counts[-1], counts[0], 0.0, rel_error=lost / counts[0])
 
