@@ -10,6 +10,7 @@
 import os
 import re
 import subprocess
+import tempfile
 import unittest
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -93,23 +94,40 @@ def sample_value(argument):
     return "1"
 
 
+def broken_links(paths):
+    """The relative links and images of these Markdown files whose file, or whose heading
+    anchor in a Markdown target, does not exist."""
+    missing = []
+    for path in paths:
+        for target in links(path):
+            file_part, _, anchor = target.partition("#")
+            resolved = os.path.normpath(os.path.join(os.path.dirname(path), file_part)) if file_part else path
+            where = os.path.relpath(path, TOP)
+            if not os.path.exists(resolved):
+                missing.append(f"{where}: {target} (no such file)")
+            elif anchor and resolved.endswith(".md") and anchor not in anchors(resolved):
+                missing.append(f"{where}: {target} (no heading with that anchor)")
+    return missing
+
+
 class Links(unittest.TestCase):
     def test_relative_links_and_images_exist(self):
-        missing = []
-        for path in markdown_files():
-            for target in links(path):
-                file_part, _, anchor = target.partition("#")
-                resolved = os.path.normpath(os.path.join(os.path.dirname(path), file_part)) if file_part else path
-                where = os.path.relpath(path, TOP)
-                if not os.path.exists(resolved):
-                    missing.append(f"{where}: {target} (no such file)")
-                elif anchor and resolved.endswith(".md") and anchor not in anchors(resolved):
-                    missing.append(f"{where}: {target} (no heading with that anchor)")
+        missing = broken_links(markdown_files())
         self.assertEqual(missing, [], "broken links:\n" + "\n".join(missing))
 
     def test_the_check_sees_a_broken_link(self):
-        # the control: a link the reader finds, to a file that does not exist
-        self.assertIn("nowhere.md", list(LINK.findall("see [this](nowhere.md) and ![x](figures/y.png)"))[0])
+        # the control: a page with a good link, a link to a missing file, a missing image and
+        # a link to a heading that is not there; the check must name the three broken ones
+        with tempfile.TemporaryDirectory() as d:
+            page = os.path.join(d, "page.md")
+            with open(page, "w") as f:
+                f.write("# Page\n\n## A heading\n\nsee [here](#a-heading), [this](nowhere.md), "
+                        "![x](figures/y.png) and [that](page.md#no-such-heading)\n")
+            found = broken_links([page])
+        self.assertEqual(len(found), 3, found)
+        self.assertIn("nowhere.md (no such file)", found[0])
+        self.assertIn("figures/y.png (no such file)", found[1])
+        self.assertIn("page.md#no-such-heading (no heading with that anchor)", found[2])
 
 
 class Options(unittest.TestCase):
