@@ -151,14 +151,24 @@ TEST(SphereQuadrature, PointsLieInsideAndBalance)
     EXPECT_NEAR(r2, 3.0 / 5.0, 0.01);  // <r^2> of a uniform unit ball
 }
 
+// The exact share of a unit ball beyond a plane at distance a (in radii) from its centre:
+// the slices' volume, the integral of pi (1 - x^2) from a to 1, over the ball's 4 pi / 3;
+// all of it beyond a plane behind the ball, none beyond one ahead of it.
+namespace {
+double ballShareBeyond(double a)
+{
+    const double c = std::clamp(a, -1.0, 1.0);
+    return 0.75 * ((1 - c) - (1 - c * c * c) / 3);
+}
+} // namespace
+
 TEST(SphereQuadrature, FractionBeyondAPlaneMatchesTheSphericalCap)
 {
     // A cell face cutting the particle: the divided voidage must share its volume right.
-    // The exact share beyond a plane at distance a (in radii) from the centre: the slices'
-    // volume, the integral of pi (1 - x^2) from a to 1, over the ball's 4 pi / 3. Planes every 0.05 radius,
-    // across each axis; the worst and the mean error over them, for the cases' quadrature
-    // (the divided model's default 4 x 16, 64 points) and a finer one (6 x 48). Shells at
-    // radii linear in k instead of their volume midpoints give 0.13 and 0.06-0.064.
+    // Against ballShareBeyond, over planes every 0.05 radius across each axis: the worst and
+    // the mean error, for the cases' quadrature (the divided model's default 4 x 16, 64
+    // points) and a finer one (6 x 48). Shells at radii linear in k instead of their volume
+    // midpoints give 0.13 and 0.06-0.064.
     struct Bound { int shells, directions; double worst, mean; };
     for (const Bound b : {Bound{4, 16, 0.055, 0.0125}, Bound{6, 48, 0.025, 0.006}})
     {
@@ -171,8 +181,7 @@ TEST(SphereQuadrature, FractionBeyondAPlaneMatchesTheSphericalCap)
                 const double a = 0.05 * k;
                 double beyond = 0;
                 for (const auto& p : q.unitPoints()) beyond += (p[axis] > a) ? q.weight() : 0.0;
-                const double exact = 0.75 * ((1 - a) - (1 - a * a * a) / 3);
-                const double error = std::fabs(beyond - exact);
+                const double error = std::fabs(beyond - ballShareBeyond(a));
                 worst = std::max(worst, error);
                 sum += error;
                 planes++;
@@ -184,14 +193,9 @@ TEST(SphereQuadrature, FractionBeyondAPlaneMatchesTheSphericalCap)
 
 TEST(SphereQuadrature, CapFractionIsTheCapVolume)
 {
-    // the exact share the divided voidage takes where one face plane cuts a particle: the
-    // slices' volume, the integral of pi (1 - x^2) from a to 1, over 4 pi / 3; all of it
-    // beyond a plane behind the sphere, none beyond one ahead of it
+    // the exact share the divided voidage takes where one face plane cuts a particle
     for (double a : {-1.5, -1.0, -0.6, 0.0, 0.3, 0.9, 1.0, 2.0})
-    {
-        const double c = std::clamp(a, -1.0, 1.0);
-        EXPECT_NEAR(cfddem::sphereCapFraction(a), 0.75 * ((1 - c) - (1 - c * c * c) / 3), 1e-15) << "a " << a;
-    }
+        EXPECT_NEAR(cfddem::sphereCapFraction(a), ballShareBeyond(a), 1e-15) << "a " << a;
 }
 
 TEST(SphereQuadrature, RejectsEmptyConstruction)
