@@ -64,6 +64,13 @@ int main(int argc, char *argv[])
                 << (ok ? " PASS" : " FAIL") << nl;
         }
     }
-    Info<< (failures ? "FAILED" : "ALL PASSED") << endl;
-    return failures ? 1 : 0;
+    // Not main's return value: argList's destructor ends the run with
+    // Pstream::exit(0) (OpenFOAM v1912), which would turn a failure into exit 0
+    if (failures)
+    {
+        FatalErrorInFunction
+            << failures << " check(s) failed" << exit(FatalError);
+    }
+    Info<< "All passed" << endl;
+    return 0;
 }

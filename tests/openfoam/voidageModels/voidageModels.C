@@ -12,7 +12,8 @@ Description
       - divided, a sphere cut by one face: the exact cap beyond it;
       - divided, a sphere on a cell edge: the volume kept, each quarter
         within the 64-point quadrature's accuracy (10 %; about 6 % seen);
-      - divided, a sphere overlapping a wall: the part inside the mesh.
+      - divided, a sphere overlapping a wall: all of it in its cell (the
+        sliver beyond the wall is kept there), also when a face cuts it.
     Prints PASS/FAIL per check; exits 1 on any failure.
 
 \*---------------------------------------------------------------------------*/
@@ -56,6 +57,14 @@ int main(int argc, char *argv[])
 
     const scalar r = 0.29e-3;
     const scalar V = 4.0/3.0*constant::mathematical::pi*pow3(r);
+    // The cap beyond a plane at distance d from the centre, of height h = r - d:
+    // pi h^2 (3 r - h) / 3 (written here, not the coupling's cfddem::sphereCapFraction
+    // that divided uses)
+    const auto capBeyond = [r](const scalar d)
+    {
+        const scalar h = r - d;
+        return constant::mathematical::pi*h*h*(3*r - h)/3;
+    };
     dictionary centreDict, dividedDict;
     centreDict.add("voidageModel", "centre");
     dividedDict.add("voidageModel", "divided");
@@ -76,10 +85,7 @@ int main(int argc, char *argv[])
     }
     {
         const scalarField s(share(divided(), mesh, nearFace, r));
-        // the cap beyond the face, of height h = r - 0.1 mm: pi h^2 (3 r - h) / 3 (written
-        // here, not the coupling's cfddem::sphereCapFraction that divided uses)
-        const scalar h = r - 0.1e-3;
-        const scalar capVolume = constant::mathematical::pi*h*h*(3*r - h)/3;
+        const scalar capVolume = capBeyond(0.1e-3);
         const label beyond = mesh.findCell(nearFace + vector(0.2e-3, 0, 0));
         check("divided: exact cap beyond one face", s[beyond], capVolume, 1e-12);
         check("divided: the rest in the centre's cell", s[mesh.findCell(nearFace)], V - capVolume, 1e-12);
@@ -97,9 +103,28 @@ int main(int argc, char *argv[])
         // touching the wall x = 0 with a 10 um overlap: the sliver beyond is dropped
         const point wall(r - 10e-6, 1.5e-3, 1.5e-3);
         const scalarField s(share(divided(), mesh, wall, r));
-        check("divided: sphere overlapping a wall", sum(s), V, 1e-12);
+        check("divided: sphere overlapping a wall, total", sum(s), V, 1e-12);
+        check("divided: sphere overlapping a wall, all in its cell", s[mesh.findCell(wall)], V, 1e-12);
+    }
+    {
+        // at the wall x = 0 and cut by the internal face y = 2 mm: the wall is no
+        // cut, so the exact cap goes across the face and the
+        // wall's sliver stays with the rest in the centre's cell
+        const point wallAndFace(r - 10e-6, 2e-3 - 0.1e-3, 1.5e-3);
+        const scalarField s(share(divided(), mesh, wallAndFace, r));
+        const scalar capVolume = capBeyond(0.1e-3);
+        const label beyond = mesh.findCell(wallAndFace + vector(0, 0.2e-3, 0));
+        check("divided: at a wall, the exact cap beyond the face", s[beyond], capVolume, 1e-12);
+        check("divided: at a wall, the rest in the centre's cell", s[mesh.findCell(wallAndFace)], V - capVolume, 1e-12);
     }
 
-    Info<< (failures ? "FAILED " : "All passed ") << failures << " failure(s)" << endl;
-    return failures ? 1 : 0;
+    // Not main's return value: argList's destructor ends the run with
+    // Pstream::exit(0) (OpenFOAM v1912), which would turn a failure into exit 0
+    if (failures)
+    {
+        FatalErrorInFunction
+            << failures << " check(s) failed" << exit(FatalError);
+    }
+    Info<< "All passed" << endl;
+    return 0;
 }
