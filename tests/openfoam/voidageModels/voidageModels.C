@@ -100,7 +100,8 @@ int main(int argc, char *argv[])
         check("divided: opposite quarter", s[mesh.findCell(edge + vector(1e-4, 1e-4, 0))], 0.25*V, 0.1);
     }
     {
-        // touching the wall x = 0 with a 10 um overlap: the sliver beyond is dropped
+        // touching the wall x = 0 with a 10 um overlap: the sliver beyond it is no gas
+        // volume, so the whole sphere counts in its cell
         const point wall(r - 10e-6, 1.5e-3, 1.5e-3);
         const scalarField s(share(divided(), mesh, wall, r));
         check("divided: sphere overlapping a wall, total", sum(s), V, 1e-12);
@@ -108,8 +109,8 @@ int main(int argc, char *argv[])
     }
     {
         // at the wall x = 0 and cut by the internal face y = 2 mm: the wall is no
-        // cut, so the exact cap goes across the face and the
-        // wall's sliver stays with the rest in the centre's cell
+        // cut, so the exact cap goes across the face and the wall's sliver stays
+        // with the rest in the centre's cell
         const point wallAndFace(r - 10e-6, 2e-3 - 0.1e-3, 1.5e-3);
         const scalarField s(share(divided(), mesh, wallAndFace, r));
         const scalar capVolume = capBeyond(0.1e-3);
