@@ -14,6 +14,7 @@ from scipy.signal import detrend, find_peaks, welch
 
 DEFAULT_MIN_FREQUENCY = 0.5   # Hz
 DEFAULT_SEGMENT = 4.0         # s
+SUMMARY_MAX_FREQUENCY = 50.0  # Hz: the spectrum kept in analysis.json
 
 
 @dataclass
@@ -24,13 +25,17 @@ class PressureSpectrum:
     sampling_frequency: float
     duration: float
 
-    def summary(self, max_points=400):
-        step = max(1, len(self.frequency) // max_points)
+    def summary(self, max_frequency=SUMMARY_MAX_FREQUENCY, max_points=2000):
+        """The spectrum up to ``max_frequency`` at its own resolution (thinned only past
+        ``max_points``): a bed's bubbling lies below it, and thinning to the Nyquist
+        frequency (10 kHz at the solver's step) would leave nothing of it."""
+        kept = self.frequency <= max_frequency
+        step = max(1, int(np.ceil(np.count_nonzero(kept) / max_points)))
         return {"dominant_frequency": self.dominant_frequency,
                 "sampling_frequency": self.sampling_frequency,
                 "duration": self.duration,
-                "frequency": self.frequency[::step].tolist(),
-                "power": self.power[::step].tolist()}
+                "frequency": self.frequency[kept][::step].tolist(),
+                "power": self.power[kept][::step].tolist()}
 
 
 def uniform_series(time, values):

@@ -10,7 +10,10 @@ H, superficial velocity U_g and Bond number (SPEC section 2, from ``analysis.jso
 - Figure 8: bubble diameter in the four bands against Bo with 95 % CI (default 0.9 m/s).
 - Figure 10: rise velocity in the two bands against Bo (default 0.9 m/s).
 - Emulsion voidage and mean particle speed against Bo, one line per U_g.
-``--U`` picks the velocity of Figures 5, 6, 8, 10; where the preferred one is absent the highest
+- A6: each run's pressure-drop spectrum at one U_g (default 0.9 m/s) below 20 Hz, its dominant
+  frequency marked, beside Table 4's 7.62 and 7.8 Hz (a run whose analysis.json predates the
+  spectrum's keeping, 2026-12-23, is named instead of drawn).
+``--U`` picks the velocity of Figures 5, 6, 8, 10 and A6; where the preferred one is absent the highest
 present is used. ``study.json`` has the table of runs.
 
 ``--table`` prints the table in Markdown too (the window analysed, pressure drop over the
@@ -41,7 +44,9 @@ from .run import AnalysisInputError, RUN_FILE_IN_CASE, load_run  # noqa: E402
 from .trends import format_bands, markdown_trends, ratio_interval, run_trends, trend_series  # noqa: E402
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
-PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9}
+PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9, "a6": 0.9}
+TABLE4_FREQUENCY = {0.0: 7.62, 3.6e-19: 7.8}   # Hz, the paper's Table 4 (2D simulation)
+SPECTRUM_PLOT_MAX = 20.0                      # Hz
 
 
 def collect_runs(study, start_time=0.0):
@@ -208,6 +213,39 @@ def _band_plot(summaries, key, scale, ylabel, title, path):
     return _save(fig, path)
 
 
+def _spectra_plot(summaries, u, path):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    not_kept = []
+    for s in summaries:
+        spectrum = s["pressure_drop"]
+        f, power = spectrum.get("frequency", []), spectrum.get("power", [])
+        shown = [(fi, pi) for fi, pi in zip(f, power) if 0 < fi <= SPECTRUM_PLOT_MAX and pi > 0]
+        if len(shown) < 10:   # thinned to the Nyquist frequency (analysis.json of before 2026-12-23)
+            not_kept.append(s["run"]["case_name"])
+            continue
+        label = f"{s['run']['case_name']} (Bo {s['run']['bond_number']:.0f})"
+        if spectrum["dominant_frequency"] is not None:
+            label += f", A6 {spectrum['dominant_frequency']:.2f} Hz"
+        line, = ax.semilogy(*zip(*shown), label=label)
+        if spectrum["dominant_frequency"] is not None:
+            peak = min(shown, key=lambda point: abs(point[0] - spectrum["dominant_frequency"]))
+            ax.plot(*peak, "o", color=line.get_color())
+    for frequency in TABLE4_FREQUENCY.values():
+        ax.axvline(frequency, ls="--", color="grey", lw=0.8)
+    ax.text(7.7, 0.98, "Table 4", transform=ax.get_xaxis_transform(), ha="center", va="top",
+            fontsize=8, color="grey")
+    if not_kept:
+        ax.text(0.99, 0.02, "not drawn (spectrum not kept): " + ", ".join(not_kept), transform=ax.transAxes,
+                ha="right", va="bottom", fontsize=7)
+    ax.set_xlim(0, SPECTRUM_PLOT_MAX)
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("pressure-drop PSD [Pa^2/Hz]")
+    ax.set_title(f"A6: pressure-drop spectra, U_g = {u} m/s", fontsize=9)
+    if len(not_kept) < len(summaries):
+        ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
 def study_plots(runs, out_dir, velocity=None):
     """The figures; returns {figure: (velocity used, path)}."""
     choice = {fig: (velocity if velocity is not None else pick_velocity(runs, preferred))
@@ -251,6 +289,11 @@ def study_plots(runs, out_dir, velocity=None):
                                       "bubble rise velocity [m/s]",
                                       f"Figure 10: bubble rise velocity (95 % CI), U_g = {u} m/s",
                                       os.path.join(out_dir, "figure10_rise_velocity.png")))
+    u = choice["a6"]
+    made["a6"] = (u, _spectra_plot(at_velocity(runs, u), u, os.path.join(out_dir, "a6_pressure_spectra.png")))
+
+    u = choice["a6"]
+    made["a6"] = (u, _spectra_plot(at_velocity(runs, u), u, os.path.join(out_dir, "a6_pressure_spectra.png")))
 
     velocities = sorted({round(s["run"]["superficial_velocity"], 6) for _, s in runs})
     for key, getter, ylabel, name in (

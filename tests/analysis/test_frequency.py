@@ -51,6 +51,19 @@ class DominantFrequency(unittest.TestCase):
         t = np.arange(0.0, 5.0, 1e-3)
         self.assertIsNone(dominant_frequency(t, np.full(t.size, 1000.0)).dominant_frequency)
 
+    def test_summary_keeps_the_spectrum_around_the_peak(self):
+        # analysis.json keeps the spectrum (summary()): the study's spectra figure and a reader
+        # checking A6 need it at the spectrum's own resolution where bubbles oscillate, not
+        # 400 points spread to the Nyquist frequency (10 kHz at the solver's step: 25 Hz apart)
+        t, p = signal(7.6, duration=0.9, dt=5e-5)
+        spectrum = dominant_frequency(t, p)
+        summary = spectrum.summary()
+        f, power = np.array(summary["frequency"]), np.array(summary["power"])
+        self.assertLessEqual(f[1] - f[0], np.diff(spectrum.frequency)[0] + 1e-12)
+        self.assertGreaterEqual(f[-1], 50.0 - (f[1] - f[0]))
+        self.assertLess(abs(f[np.argmax(power)] - spectrum.dominant_frequency), 0.2)
+        self.assertLessEqual(len(f), 2000)
+
     def test_too_short_a_series_has_no_frequency(self):
         self.assertIsNone(dominant_frequency(np.arange(5.0), np.ones(5)).dominant_frequency)
 

@@ -227,7 +227,8 @@ class StudyPlots(unittest.TestCase):
         self.assertEqual(figures["figure5"]["superficial_velocity"], 0.9)
         self.assertEqual(figures["figure6"]["superficial_velocity"], 0.9)  # 0.7 absent: highest
         for name in ("figure5_voidage_pdf.png", "figure6_frequency_ratio.png", "figure8_bubble_diameter.png",
-                     "figure10_rise_velocity.png", "emulsion_voidage.png", "mean_particle_speed.png"):
+                     "figure10_rise_velocity.png", "emulsion_voidage.png", "mean_particle_speed.png",
+                     "a6_pressure_spectra.png"):
             path = os.path.join(self.study, name)
             self.assertTrue(os.path.isfile(path) and os.path.getsize(path) > 1000, name)
 
