@@ -39,7 +39,16 @@ add_test(NAME validation.function_object_tables_over_restarts
 add_test(NAME validation.settling_reference_stokes_limit
          COMMAND /usr/bin/python3 -m unittest -v test_validation.SettlingReference
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+# ... and a NaN among a check's values fails it (max() would drop it)
+add_test(NAME validation.nan_fails_a_check
+         COMMAND /usr/bin/python3 -m unittest -v test_validation.NotANumberFails
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+# The LIGGGHTS tests' comparison of two runs' dumps: a NaN or inf fails it
+add_test(NAME liggghts.dump_comparison_fails_on_nan
+         COMMAND /usr/bin/python3 -m unittest -v test_check
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/liggghts)
 set_tests_properties(validation.function_object_tables_over_restarts validation.settling_reference_stokes_limit
+                     validation.nan_fails_a_check liggghts.dump_comparison_fails_on_nan
                      PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # The validations' scheduler (sideBySide.sh): runs side by side within the cores, each
 # group's output printed whole, failures summed, SIGTERM stopping them all

@@ -91,12 +91,17 @@ def by_initial_position(snapshots):
 def compare_dumps(a, b, tolerance):
     if len(a) != len(b) or any(len(sa) != len(sb) for sa, sb in zip(a, b)):
         return "different numbers of snapshots or atoms", None
-    worst, numbers = 0.0, 0
+    worst, numbers, non_finite = 0.0, 0, 0
     for sa, sb in zip(by_initial_position(a), by_initial_position(b)):
         for ra, rb in zip(sa, sb):
             for x, y in zip(ra, rb):
+                if not (math.isfinite(x) and math.isfinite(y)):
+                    non_finite += 1   # max() would drop a NaN: NaN > x is false
+                    continue
                 worst = max(worst, abs(x - y))
                 numbers += 1
+    if non_finite:
+        return f"{non_finite} values are not finite (NaN or inf)", None
     if numbers == 0:
         return "no numbers to compare", None
     return (None if worst <= tolerance else f"largest difference {worst:.3g} > {tolerance:g}"), (worst, numbers)

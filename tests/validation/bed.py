@@ -88,7 +88,7 @@ def main():
         residual = [a - b - c for a, b, c in zip(row[4:7], row[7:10], row[10:13])]
         taken = sum(x * x for x in row[4:7]) ** 0.5
         return (sum(x * x for x in residual) ** 0.5 / taken) if taken > 0 else 0.0
-    worst = max(imbalance(r) for r in log)
+    worst = validation.largest(imbalance(r) for r in log)
     given = log[-1][10:13]
     print(f"# V7: drag impulse given to the particles {given} N s; worst relative imbalance {worst:.3g}")
     validation.report(f"V7_momentum_balance{tag}", worst, 0.0, 1e-8, rel_error=worst)

@@ -60,9 +60,9 @@ def main():
     print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
           f"{drop / weight:.3f} times the weight per area ({weight:.1f} Pa); mean particle speed "
           f"{speed:.4f} m/s")
-    excess = max(0.0, drop / weight - 1.0)
+    excess = validation.largest([0.0, drop / weight - 1.0])
     validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
-    shortfall = max(0.0, 1.0 - speed / args.min_speed)
+    shortfall = validation.largest([0.0, 1.0 - speed / args.min_speed])
     validation.report(f"V8_particles_move{args.tag}", speed, args.min_speed, 0.0, rel_error=shortfall)
     validation.report(f"V8_weight_budget_closes{args.tag}", budget["pressure_drop_over_weight"],
                       budget["pressure_drop_over_weight"] - budget["balance_residual"], args.budget,

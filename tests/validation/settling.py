@@ -19,9 +19,7 @@ bead_and_air = (580e-6, 1556.0, 1.2, 1.85e-5, 9.81)
 terminal = terminal_speed(*bead_and_air)
 history = {round(t / dt): w for t, w in settling_history(*bead_and_air, [row[0] for row in rows]).items()}
 
-worst = 0.0
-for t, vz, _ in rows:
-    worst = max(worst, abs(-vz - history[round(t / dt)]) / terminal)
+worst = validation.largest(abs(-vz - history[round(t / dt)]) / terminal for t, vz, _ in rows)
 final_time, final_vz, _ = rows[-1]
 validation.report("V6_terminal_velocity", -final_vz, terminal, 0.03)
 validation.report("V6_velocity_history", worst, 0.0, 0.01, rel_error=worst)

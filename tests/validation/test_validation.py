@@ -96,5 +96,18 @@ class SettlingReference(unittest.TestCase):
             self.assertAlmostEqual(w / (w_t * (1 - math.exp(-t / tau))), 1.0, delta=0.01)
 
 
+
+class NotANumberFails(unittest.TestCase):
+    """A NaN among a check's values fails it: max() would drop any NaN but the first."""
+    def test_largest_is_nan_where_any_value_is(self):
+        self.assertTrue(math.isnan(validation.largest([0.1, float("nan"), 0.2])))
+        self.assertTrue(math.isnan(validation.largest(x for x in (0.0, float("nan")))))
+        self.assertEqual(validation.largest([0.1, 0.3, 0.2]), 0.3)
+
+    def test_a_check_on_nan_fails(self):
+        self.assertFalse(validation.report("nan_check", 1.0, 1.0, 0.1,
+                                           rel_error=validation.largest([0.0, float("nan")])))
+
+
 if __name__ == "__main__":
     unittest.main()

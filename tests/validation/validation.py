@@ -21,6 +21,15 @@ def report(name, measured, reference, tolerance, rel_error=None):
     return ok
 
 
+def largest(values):
+    """The largest of values, NaN where any is NaN: Python's max() drops a NaN that is not
+    first (NaN > x is false), and a check on a NaN must fail, not pass on the rest."""
+    values = list(values)
+    if any(v != v for v in values):
+        return float("nan")
+    return max(values)
+
+
 def exit_status():
     """0 when every check passed."""
     return 0 if results and all(results) else 1
