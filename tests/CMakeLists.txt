@@ -165,7 +165,8 @@ endforeach()
 # The fused pair loop (liggghts-plugins/src/pair_gran_fused.h, the default) gives LIGGGHTS'
 # own loop's forces, torques and trajectories bit for bit: on a settled bed of two bead kinds,
 # with each friction limit, on the bed still shaken (collisions), and on 2 ranks (ghost pairs;
-# the grid 1 by 1 by 2, not two serial copies of a LIGGGHTS without MPI)
+# the grid 1 by 1 by 2, not two serial copies of a LIGGGHTS without MPI); each run's path is
+# the one it reports after the restart (the settling before it runs stock in both)
 foreach(variant "settled|" "settled_net_friction|--var reduce on --var-b reduce on"
                 "shaken|--var settle 2000 --var-b settle 2000"
                 "np2|--np 2 --expect-output 1.by.1.by.2.MPI.processor.grid --expect-output-b 1.by.1.by.2.MPI.processor.grid")
@@ -175,7 +176,8 @@ foreach(variant "settled|" "settled_net_friction|--var reduce on --var-b reduce 
   separate_arguments(vars)
   liggghts_test(contact_path_fused_equals_stock_${name} contact_paths.in --compare contacts.dump
                 --var path fused --var-b path stock ${vars} --tolerance 0
-                --expect-output "contact path fused" --expect-output-b "contact path stock \\(contact_path stock\\)")
+                --expect-output "Reading restart file[\\s\\S]*contact path fused"
+                --expect-output-b "Reading restart file[\\s\\S]*contact path stock \\(contact_path stock\\)")
 endforeach()
 # ... while a different bed does differ (the control that the comparison can fail)
 liggghts_test(contact_path_comparison_control contact_paths.in --compare contacts.dump --expect-different
