@@ -237,6 +237,7 @@ target_link_libraries(runFileTest GTest::gtest MPI::MPI_CXX PkgConfig::HDF5_MPI)
 foreach(np 1 2)
   add_test(NAME hdf5.run_file_np${np}
            COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:runFileTest>)
+  set_tests_properties(hdf5.run_file_np${np} PROPERTIES ENVIRONMENT "CFDDEM_EXPECTED_RANKS=${np}")
 endforeach()
 
 # --- OpenFOAM side of the coupling: run-time selection from couplingProperties --------

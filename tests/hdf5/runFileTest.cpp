@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -425,6 +426,17 @@ TEST(RunFile, AnUnwritablePathNamesTheFile)
 int main(int argc, char** argv)
 {
     MPI_Init(&argc, &argv);
+    // The ranks CTest asked for: two singleton copies (an mpiexec of another MPI) would each
+    // pass the serial checks, so a parallel test must find the communicator it was given
+    if (const char* expected = std::getenv("CFDDEM_EXPECTED_RANKS"))
+    {
+        if (std::atoi(expected) != size())
+        {
+            std::fprintf(stderr, "runFileTest: %d rank(s) in MPI_COMM_WORLD, %s expected\n", size(), expected);
+            MPI_Finalize();
+            return 1;
+        }
+    }
     ::testing::InitGoogleTest(&argc, argv);
     if (rank() != 0) ::testing::GTEST_FLAG(output) = "";
     const int result = RUN_ALL_TESTS();
