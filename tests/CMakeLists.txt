@@ -146,9 +146,11 @@ liggghts_test(np2_equals_serial packing.in --compare final.dump --np 1 --np-b 2 
 # the z cut in the falling packing, so that atoms cross it). A cut in z reorders the force
 # sums of the packed beads across it: any z split, the uniform 1 x 2 grid too, ends 2000
 # steps 1e-10 m/s apart in velocity, 3e-14 m in position (the x split: bit for bit); a lost
-# ghost or a wrongly owned atom shows at 1e-6 N and 1e-3 m/s
+# ghost or a wrongly owned atom shows at 1e-6 N and 1e-3 m/s. The subdomains printed are
+# those the ranks hold (uniform ones, 0 0.0029 0.0058 in x, where the cuts were not applied)
 liggghts_test(subdomain_cuts_equal_serial packing.in --compare final.dump --np 1 --np-b 4
-              --var-b px 2 --var-b pz 2 --var-b cut 1 --var-b cuts "x 0.002 z 0.003" --tolerance 1e-9)
+              --var-b px 2 --var-b pz 2 --var-b cut 1 --var-b cuts "x 0.002 z 0.003" --tolerance 1e-9
+              --expect-output-b "subdomains in x: 0 0.002 0.0058$" --expect-output-b "subdomains in z: 0 0.003 0.012$")
 foreach(bad
     "count|x 0.001 0.002 z 0.003|x has 2 cut\\(s\\); the processor grid has 2 subdomain\\(s\\) in x, so it needs 1"
     "outside|x 0.002 z 0.013|the z cuts must increase strictly inside the box"

@@ -15,6 +15,7 @@
 #include "fix_read_restart.h"
 #include "memory.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -140,15 +141,27 @@ void SubdomainCuts::command(int narg, char ** arg)
                   "subdomains: " BIGINT_FORMAT " of " BIGINT_FORMAT, before - natoms, before);
     error->all(FLERR, msg);
   }
+  // The bounds printed are the subdomains' own, gathered from every rank after the move, not
+  // the splits asked for: a box never applied shows as the uniform one
+  double box[6] = {domain->sublo[0], domain->sublo[1], domain->sublo[2],
+                   domain->subhi[0], domain->subhi[1], domain->subhi[2]};
+  std::vector<double> boxes(comm->me == 0 ? 6 * comm->nprocs : 0);
+  MPI_Gather(box, 6, MPI_DOUBLE, boxes.data(), 6, MPI_DOUBLE, 0, world);
   if (comm->me == 0) {
     for (int d = 0; d < 3; d++) {
-      const int P = comm->procgrid[d];
-      if (P == 1) continue;
+      if (comm->procgrid[d] == 1) continue;
+      std::vector<double> bounds;
+      for (int p = 0; p < comm->nprocs; p++) {
+        bounds.push_back(boxes[6 * p + d]);
+        bounds.push_back(boxes[6 * p + 3 + d]);
+      }
+      std::sort(bounds.begin(), bounds.end());
+      bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
       std::string line = std::string("  subdomains in ") + names[d] + ":";
-      for (int k = 0; k <= P; k++) {
-        char v[32];
-        std::snprintf(v, sizeof v, " %.9g", domain->boxlo[d] + domain->prd[d] * splits[d][k]);
-        line += v;
+      for (const double v : bounds) {
+        char text[32];
+        std::snprintf(text, sizeof text, " %.9g", v);
+        line += text;
       }
       if (screen) fprintf(screen, "%s\n", line.c_str());
       if (logfile) fprintf(logfile, "%s\n", line.c_str());
