@@ -35,8 +35,9 @@ def mean_speed(case, t_from):
         validation.fail(f"{case}: no {path}")
     with h5py.File(path, "r") as f:
         times = f["snapshots/time"][()]
+        # the snapshots with particles (particleSnapshotInterval may leave some gas-only)
         speeds = [np.linalg.norm(f[f"snapshots/{k:06d}/particles/velocity"][()], axis=1).mean()
-                  for k in range(len(times)) if times[k] >= t_from]
+                  for k in range(len(times)) if times[k] >= t_from and f"snapshots/{k:06d}/particles" in f]
     if not speeds:
         validation.fail(f"{case}: no particle snapshot after t = {t_from} s")
     return float(np.mean(speeds))
