@@ -15,38 +15,30 @@ target_compile_options(coreUnitTests PRIVATE -Wall -Wextra)
 target_link_libraries(coreUnitTests GTest::gtest_main)
 gtest_discover_tests(coreUnitTests TEST_PREFIX "core.")
 
+# A Python unittest module (or class) run from its folder under tests/
+function(python_unittest name folder target)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 -m unittest -v ${target}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+endfunction()
+
 # The documentation cannot drift: every relative link and image of README and docs/ exists;
 # every option of Allrun, Allstudy and Allwallmap -help is in docs/user-guide.md's tables
 # and every option there is accepted by its script
-add_test(NAME docs.links_exist
-         COMMAND /usr/bin/python3 -m unittest -v test_docs.Links
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
-add_test(NAME docs.options_in_usage_and_guide
-         COMMAND /usr/bin/python3 -m unittest -v test_docs.Options
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+python_unittest(docs.links_exist docs test_docs.Links)
+python_unittest(docs.options_in_usage_and_guide docs test_docs.Options)
 # docs/mainJobFigures writes the main job's figures into README's block from its output
-add_test(NAME docs.main_job_figures_from_the_job
-         COMMAND /usr/bin/python3 -m unittest -v test_main_job_figures
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+python_unittest(docs.main_job_figures_from_the_job docs test_main_job_figures)
 set_tests_properties(docs.links_exist docs.options_in_usage_and_guide docs.main_job_figures_from_the_job PROPERTIES
                      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/../postprocessing;PYTHONDONTWRITEBYTECODE=1")
 
 # The validations' readers of the solver's function-object tables, over a resumed run's folders
-add_test(NAME validation.function_object_tables_over_restarts
-         COMMAND /usr/bin/python3 -m unittest -v test_validation.ResumedRunTables
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+python_unittest(validation.function_object_tables_over_restarts validation test_validation.ResumedRunTables)
 # V6's expected values (tests/validation/references.py, not coupling/core) in the Stokes limit
-add_test(NAME validation.settling_reference_stokes_limit
-         COMMAND /usr/bin/python3 -m unittest -v test_validation.SettlingReference
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+python_unittest(validation.settling_reference_stokes_limit validation test_validation.SettlingReference)
 # ... and a NaN among a check's values fails it (max() would drop it)
-add_test(NAME validation.nan_fails_a_check
-         COMMAND /usr/bin/python3 -m unittest -v test_validation.NotANumberFails
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+python_unittest(validation.nan_fails_a_check validation test_validation.NotANumberFails)
 # The LIGGGHTS tests' comparison of two runs' dumps: a NaN or inf fails it
-add_test(NAME liggghts.dump_comparison_fails_on_nan
-         COMMAND /usr/bin/python3 -m unittest -v test_check
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/liggghts)
+python_unittest(liggghts.dump_comparison_fails_on_nan liggghts test_check)
 set_tests_properties(validation.function_object_tables_over_restarts validation.settling_reference_stokes_limit
                      validation.nan_fails_a_check liggghts.dump_comparison_fails_on_nan
                      PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
