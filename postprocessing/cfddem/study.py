@@ -45,8 +45,8 @@ from .trends import format_bands, markdown_trends, ratio_interval, run_trends, t
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9, "a6": 0.9}
-TABLE4_FREQUENCY = {0.0: 7.62, 3.6e-19: 7.8}   # Hz, the paper's Table 4 (2D simulation)
-SPECTRUM_PLOT_MAX = 20.0                      # Hz
+TABLE4_FREQUENCY = (7.62, 7.8)   # Hz at H = 0 and 3.6e-19 J, the paper's Table 4 (2D simulation)
+SPECTRUM_PLOT_MAX = 20.0         # Hz
 
 
 def collect_runs(study, start_time=0.0):
@@ -230,10 +230,10 @@ def _spectra_plot(summaries, u, path):
         if spectrum["dominant_frequency"] is not None:
             peak = min(shown, key=lambda point: abs(point[0] - spectrum["dominant_frequency"]))
             ax.plot(*peak, "o", color=line.get_color())
-    for frequency in TABLE4_FREQUENCY.values():
+    for frequency in TABLE4_FREQUENCY:
         ax.axvline(frequency, ls="--", color="grey", lw=0.8)
-    ax.text(7.7, 0.98, "Table 4", transform=ax.get_xaxis_transform(), ha="center", va="top",
-            fontsize=8, color="grey")
+    ax.text(sum(TABLE4_FREQUENCY) / len(TABLE4_FREQUENCY), 0.98, "Table 4", transform=ax.get_xaxis_transform(),
+            ha="center", va="top", fontsize=8, color="grey")
     if not_kept:
         ax.text(0.99, 0.02, "not drawn (spectrum not kept): " + ", ".join(not_kept), transform=ax.transAxes,
                 ha="right", va="bottom", fontsize=7)
@@ -289,9 +289,6 @@ def study_plots(runs, out_dir, velocity=None):
                                       "bubble rise velocity [m/s]",
                                       f"Figure 10: bubble rise velocity (95 % CI), U_g = {u} m/s",
                                       os.path.join(out_dir, "figure10_rise_velocity.png")))
-    u = choice["a6"]
-    made["a6"] = (u, _spectra_plot(at_velocity(runs, u), u, os.path.join(out_dir, "a6_pressure_spectra.png")))
-
     u = choice["a6"]
     made["a6"] = (u, _spectra_plot(at_velocity(runs, u), u, os.path.join(out_dir, "a6_pressure_spectra.png")))
 
