@@ -14,26 +14,20 @@ panel and the particles' panel beside it (shifted by 1.4 mesh widths in x).
   they project, and the particles' panel above the highest one is at least 99 % white.
 Prints one CHECK line per check; exits 1 on a failure."""
 import sys
+import warnings
 
 import h5py
 import matplotlib.image as image
 import numpy as np
-
-
-def ranks(values):
-    """Ranks from 0, ties given their mean rank (so that a constant picture has none)."""
-    order = np.argsort(values, kind="stable")
-    r = np.empty(len(values))
-    r[order] = np.arange(len(values))
-    _, group, counts = np.unique(values, return_inverse=True, return_counts=True)
-    return np.bincount(group, weights=r)[group] / counts[group]
+from scipy.stats import spearmanr
 
 
 def spearman(a, b):
-    ra, rb = ranks(a), ranks(b)
-    if ra.std() == 0 or rb.std() == 0:
-        return float("nan")  # no order to compare: fails every threshold
-    return float(np.corrcoef(ra, rb)[0, 1])
+    """Spearman's rank correlation, NaN where either side is constant (no order to compare:
+    it fails every threshold)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # scipy's ConstantInputWarning: the NaN says it
+        return float(spearmanr(a, b).statistic)
 
 
 def main(h5_path, png_path):
