@@ -81,14 +81,8 @@ def main():
         drop, reference = mean_pressure_drop(args.case, t_from)
         validation.report(f"{args.check}{tag}", drop, reference, args.tolerance)
 
-    # Momentum, recomputed from the impulses (N s) the log sums, not its own imbalance column:
-    # the gas's taken (columns 4-6) less its pending (7-9) is what the particles were given
-    # (10-12), |taken - pending - given| / |taken| at every step
-    def imbalance(row):
-        residual = [a - b - c for a, b, c in zip(row[4:7], row[7:10], row[10:13])]
-        taken = sum(x * x for x in row[4:7]) ** 0.5
-        return (sum(x * x for x in residual) ** 0.5 / taken) if taken > 0 else 0.0
-    worst = validation.largest(imbalance(r) for r in log)
+    # Momentum, recomputed from the impulses the log sums at every step
+    worst = validation.largest(validation.momentum_imbalance(r) for r in log)
     given = log[-1][10:13]
     print(f"# V7: drag impulse given to the particles {given} N s; worst relative imbalance {worst:.3g}")
     validation.report(f"V7_momentum_balance{tag}", worst, 0.0, 1e-8, rel_error=worst)

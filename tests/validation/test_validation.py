@@ -96,7 +96,6 @@ class SettlingReference(unittest.TestCase):
             self.assertAlmostEqual(w / (w_t * (1 - math.exp(-t / tau))), 1.0, delta=0.01)
 
 
-
 class NotANumberFails(unittest.TestCase):
     """A NaN among a check's values fails it: max() would drop any NaN but the first."""
     def test_largest_is_nan_where_any_value_is(self):

@@ -21,6 +21,16 @@ def report(name, measured, reference, tolerance, rel_error=None):
     return ok
 
 
+def momentum_imbalance(row):
+    """V7's momentum balance at one coupling step, from the impulses (N s) the coupling log
+    (postProcessing/demCoupling/<t>/coupling.dat) sums, not from its own imbalance column: the
+    gas's taken (columns 4-6) less its pending (7-9) is what the particles were given
+    (10-12); |taken - pending - given| / |taken|, 0 where nothing was taken."""
+    residual = [a - b - c for a, b, c in zip(row[4:7], row[7:10], row[10:13])]
+    taken = sum(x * x for x in row[4:7]) ** 0.5
+    return (sum(x * x for x in residual) ** 0.5 / taken) if taken > 0 else 0.0
+
+
 def largest(values):
     """The largest of values, NaN where any is NaN: Python's max() drops a NaN that is not
     first (NaN > x is false), and a check on a NaN must fail, not pass on the rest."""
