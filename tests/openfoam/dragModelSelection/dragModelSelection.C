@@ -21,6 +21,7 @@ Usage
 #include "IFstream.H"
 #include "dragModel.H"
 #include "cfddem/drag.h"
+#include "exitOnFailures.H"
 
 using namespace Foam;
 
@@ -64,13 +65,6 @@ int main(int argc, char *argv[])
                 << (ok ? " PASS" : " FAIL") << nl;
         }
     }
-    // Not main's return value: argList's destructor ends the run with
-    // Pstream::exit(0) (OpenFOAM v1912), which would turn a failure into exit 0
-    if (failures)
-    {
-        FatalErrorInFunction
-            << failures << " check(s) failed" << exit(FatalError);
-    }
-    Info<< "All passed" << endl;
+    exitOnFailures(failures);
     return 0;
 }

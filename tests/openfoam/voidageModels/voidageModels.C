@@ -20,6 +20,7 @@ Description
 
 #include "fvCFD.H"
 #include "voidageModel.H"
+#include "exitOnFailures.H"
 
 namespace
 {
@@ -119,13 +120,6 @@ int main(int argc, char *argv[])
         check("divided: at a wall, the rest in the centre's cell", s[mesh.findCell(wallAndFace)], V - capVolume, 1e-12);
     }
 
-    // Not main's return value: argList's destructor ends the run with
-    // Pstream::exit(0) (OpenFOAM v1912), which would turn a failure into exit 0
-    if (failures)
-    {
-        FatalErrorInFunction
-            << failures << " check(s) failed" << exit(FatalError);
-    }
-    Info<< "All passed" << endl;
+    exitOnFailures(failures);
     return 0;
 }
