@@ -41,7 +41,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from .analyse import analyse_to_folder, write_json  # noqa: E402
 from .run import AnalysisInputError, RUN_FILE_IN_CASE, load_run  # noqa: E402
-from .trends import format_bands, markdown_trends, ratio_interval, run_trends, trend_series  # noqa: E402
+from .trends import (format_bands, markdown_trends, ratio_interval, run_trends, trend_points,  # noqa: E402
+                     trend_series)
 
 ANALYSIS_IN_RUN = os.path.join("postProcessing", "analysis", "analysis.json")
 PREFERRED_VELOCITY = {"figure5": 0.9, "figure6": 0.7, "figure8": 0.9, "figure10": 0.9, "a6": 0.9}
@@ -310,6 +311,27 @@ def study_plots(runs, out_dir, velocity=None):
     return made
 
 
+def trends_plot(rows, velocity, t_from, path):
+    """The trends of SPEC section 6 against Bo with their 95 % CIs (run_trends rows)."""
+    fig, axes = plt.subplots(2, 2, figsize=(9, 6.5))
+    panels = ((axes[0, 0], (("emulsion_voidage", None),), "emulsion voidage (cells denser than 0.8) [-]"),
+              (axes[0, 1], (("event_ratio", None),), "coalescence / break-up ratio [-]"),
+              (axes[1, 0], (("mean_particle_speed", None),), "beads' mean speed [m/s]"),
+              (axes[1, 1], (("centre_vertical_velocity", "centre"), ("wall_vertical_velocity", "walls")),
+               "beads' vertical velocity [m/s]"))
+    for ax, keys, ylabel in panels:
+        for key, label in keys:
+            bo, value, below, above = trend_points(rows, key)
+            ax.errorbar(bo, value, yerr=[below, above], fmt="o-", capsize=4, label=label)
+        if len(keys) > 1:
+            ax.axhline(0.0, color="grey", lw=0.8)
+            ax.legend()
+        ax.set_xlabel("Bond number Bo [-]")
+        ax.set_ylabel(ylabel)
+    fig.suptitle(f"Trends (95 % CI), U_g = {velocity} m/s, from t = {t_from} s", fontsize=10)
+    return _save(fig, path)
+
+
 def series_for_trends(name, summary, t_from):
     """A run's trend series from t_from: those its analysis.json keeps where they start by
     then, else from its HDF5 file (an analysis.json of before they were kept, or analysed
@@ -339,7 +361,7 @@ def main(argv=None):
                         help="also print the table of runs in Markdown (for a README)")
     parser.add_argument("--trends", action="store_true",
                         help="also the paper's trend quantities with their 95 %% CIs (SPEC section 6) "
-                             "at --U: trends.json and a Markdown table (from each run's analysis.json, "
+                             "at --U: trends.json, their figure trends.png and a Markdown table (from each run's analysis.json, "
                              "or its HDF5 file where the analysis.json's series start after --from)")
     parser.add_argument("--from", dest="t_from", type=float, default=None,
                         help="start of the trends' time series (s, default 0.5: after the start-up) "
@@ -396,6 +418,8 @@ def main(argv=None):
                               "wall_vertical_velocity": "m/s [mean, CI]",
                               "event_ratio": "- [ratio, low, high]"}},
                    os.path.join(out_dir, "trends.json"))
+        trends_plot(rows, velocity, t_from, os.path.join(out_dir, "trends.png"))
+        print(f"  trends.png (U_g = {velocity} m/s)")
         print(f"trends at U_g = {velocity} m/s from t = {t_from} s (trends.json):")
         print(markdown_trends(rows))
     return 0

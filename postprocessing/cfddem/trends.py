@@ -163,6 +163,25 @@ def run_trends(series, summary, start_time, blocks=BLOCKS):
             "bubble_voidage": BUBBLE_VOIDAGE}
 
 
+def trend_points(rows, key):
+    """One trend quantity of the runs (name, run_trends) against Bo, for a figure: Bo, value
+    and the 95 % CI below and above it (0 where a run has none), ordered by Bo; runs
+    without the value are left out. The event ratio's bounds are its Poisson ones."""
+    points = []
+    for _, r in rows:
+        value, *interval = r[key]
+        if value is None:
+            continue
+        if len(interval) == 2:  # (ratio, low, high)
+            low, high = interval
+            below, above = (0.0, 0.0) if low is None else (value - low, high - value)
+        else:  # (mean, CI half-width)
+            below = above = interval[0] or 0.0
+        points.append((r["bond_number"], value, below, above))
+    points.sort()
+    return tuple(list(column) for column in zip(*points)) if points else ([], [], [], [])
+
+
 def format_bands(items, scale, spec):
     """Bands of A3/A4 as "mean±ci, ..." (x scale); "-" for a band without bubbles."""
     return ", ".join("-" if b["mean"] is None else

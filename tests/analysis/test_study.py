@@ -155,6 +155,9 @@ class StudyPlots(unittest.TestCase):
             trends = json.load(f)
         self.assertEqual(trends["superficial_velocity"], 0.9)
         self.assertAlmostEqual(trends["runs"]["SB20_U09"]["emulsion_voidage"][0], synthetic.EMULSION, places=6)
+        # ... and their figure, listed with the others
+        self.assertTrue(os.path.getsize(os.path.join(out, "trends.png")) > 10000)
+        self.assertIn("  trends.png (U_g = 0.9 m/s)", result.stdout)
 
     def copy_with_csb30_from(self, study, start):
         """A copy of the study whose CSB30_U09 is analysed again from `start` s."""

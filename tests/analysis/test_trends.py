@@ -13,7 +13,7 @@ from scipy import stats
 import synthetic
 from cfddem.run import load_run
 from cfddem.trends import (block_mean, circulates, markdown_trends, ratio_interval, run_trends,
-                           series_from, trend_series, velocity_across_width)
+                           series_from, trend_points, trend_series, velocity_across_width)
 
 
 class BlockMean(unittest.TestCase):
@@ -135,6 +135,28 @@ class RunTrends(unittest.TestCase):
         self.assertIn("2.00 [", row)
         self.assertIn("(6/3)", row)
         self.assertIn("10.0±2.0, -", row)
+
+
+class TrendPoints(unittest.TestCase):
+    """What the trends' figure draws: each quantity against Bo, ordered by Bo, with its 95 %
+    CI as error bars below and above (the event ratio's Poisson bounds are not symmetric)."""
+    rows = [("CSB45", {"bond_number": 94.0, "emulsion_voidage": (0.54, 0.01), "event_ratio": (1.5, 1.0, 2.5)}),
+            ("SB20", {"bond_number": 0.0, "emulsion_voidage": (0.52, None), "event_ratio": (None, None, None)}),
+            ("CSB30", {"bond_number": 35.0, "emulsion_voidage": (None, None), "event_ratio": (0.8, 0.5, 1.2)})]
+
+    def test_pairs_ordered_by_bond_number_without_missing_values(self):
+        bo, value, below, above = trend_points(self.rows, "emulsion_voidage")
+        self.assertEqual(bo, [0.0, 94.0])
+        self.assertEqual(value, [0.52, 0.54])
+        self.assertEqual(below, [0.0, 0.01])
+        self.assertEqual(above, [0.0, 0.01])
+
+    def test_ratio_bounds_as_distances_from_the_ratio(self):
+        bo, value, below, above = trend_points(self.rows, "event_ratio")
+        self.assertEqual(bo, [35.0, 94.0])
+        self.assertEqual(value, [0.8, 1.5])
+        np.testing.assert_allclose(below, [0.3, 0.5])
+        np.testing.assert_allclose(above, [0.4, 1.0])
 
 
 if __name__ == "__main__":
