@@ -361,8 +361,9 @@ def main(argv=None):
                         help="also print the table of runs in Markdown (for a README)")
     parser.add_argument("--trends", action="store_true",
                         help="also the paper's trend quantities with their 95 %% CIs (SPEC section 6) "
-                             "at --U: trends.json, their figure trends.png and a Markdown table (from each run's analysis.json, "
-                             "or its HDF5 file where the analysis.json's series start after --from)")
+                             "at --U: trends.json, their figure trends.png and a Markdown table (from "
+                             "each run's analysis.json, or its HDF5 file where the analysis.json's "
+                             "series start after --from)")
     parser.add_argument("--from", dest="t_from", type=float, default=None,
                         help="start of the trends' time series (s, default 0.5: after the start-up) "
                              "and of the analyses of runs without an analysis.json (default: "
