@@ -266,15 +266,12 @@ def study_plots(runs, out_dir, velocity=None):
 
     u = choice["figure6"]
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    points = []
-    for s in at_velocity(runs, u):
-        ratio, low, high = ratio_interval(s["bubble_events"]["coalescences"], s["bubble_events"]["breakups"])
-        if ratio is not None:
-            below = 0.0 if low is None else ratio - low
-            above = 0.0 if high is None else high - ratio
-            points.append((s["run"]["bond_number"], ratio, below, above))
-    if points:
-        bo, ratio, below, above = zip(*points)
+    bo, ratio, below, above = trend_points(
+        [(s["run"]["case_name"],
+          {"bond_number": s["run"]["bond_number"],
+           "event_ratio": ratio_interval(s["bubble_events"]["coalescences"], s["bubble_events"]["breakups"])})
+         for s in at_velocity(runs, u)], "event_ratio")
+    if bo:
         ax.errorbar(bo, ratio, yerr=[below, above], fmt="o-", capsize=4)
     ax.set_xlabel("Bond number Bo [-]")
     ax.set_ylabel("coalescence / break-up frequency [-]")
