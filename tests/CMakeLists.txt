@@ -350,6 +350,11 @@ add_test(NAME case.dpmfoam_converts_and_compares
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/dpmFoamComparison ${CMAKE_CURRENT_BINARY_DIR}/cases/dpmFoamComparison
                  ${CMAKE_CURRENT_BINARY_DIR}/cases/endToEnd)
 set_tests_properties(case.dpmfoam_converts_and_compares PROPERTIES FIXTURES_REQUIRED ciRun TIMEOUT 600)
+# etc/launch.sh: a serial start that Open MPI's singleton daemon failed (before MPI_Init) is
+# tried once more; other failures are not
+add_test(NAME case.serial_start_retried
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/serialStartRetried ${CMAKE_CURRENT_BINARY_DIR}/cases/serialStartRetried)
+set_tests_properties(case.serial_start_retried PROPERTIES TIMEOUT 30)
 # -Hwall and -Hslot: a bad value stops Allrun (both cases) and Allstudy with exit 2 before
 # anything runs; good values resolve (J, the paper's names, multiples of H)
 add_test(NAME case.wall_hamaker_options
