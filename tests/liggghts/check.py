@@ -19,11 +19,12 @@ copies of FILE it writes (a LIGGGHTS dump 'id x y z ...') must agree to --tolera
 (absolute, per number; 0 demands identical numbers). Atoms are matched by their position
 in the first snapshot, since atom ids depend on the processor count. --expect-output RE
 (--expect-output-b RE) asks the first (second) run's output to match RE, e.g. that it ran
-the code path it is meant to compare.
+the code path it is meant to compare. --expect-same RE asks both runs to print the same
+non-empty list of RE's first group, e.g. LIGGGHTS' neighbour counts.
 
 Usage: check.py --liggghts BIN --input FILE [--np N] [--var NAME VALUE]...
                 [--expect-error RE | --compare FILE [--np-b N] [--var-b NAME VALUE]... --tolerance T
-                 [--expect-output RE] [--expect-output-b RE]]
+                 [--expect-output RE] [--expect-output-b RE] [--expect-same RE]]
 """
 import argparse
 import math
@@ -166,12 +167,14 @@ def main():
                     help="with --compare: the first run's output must match RE")
     ap.add_argument("--expect-output-b", action="append", default=[], metavar="RE",
                     help="with --compare: the second run's output must match RE")
+    ap.add_argument("--expect-same", action="append", default=[], metavar="RE",
+                    help="with --compare: both runs must print the same non-empty list of RE's first group")
     ap.add_argument("--expect-different", action="store_true",
                     help="the two runs must differ by more than --tolerance (a control for --compare)")
     args = ap.parse_args()
 
     if args.compare:
-        dumps = []
+        dumps, outputs = [], []
         for np, variables, expected in ((args.np, args.var, args.expect_output),
                                         (args.np_b or args.np, args.var_b or args.var, args.expect_output_b)):
             with tempfile.TemporaryDirectory(prefix="liggghts-test-") as workdir:
@@ -181,6 +184,7 @@ def main():
                     print(f"FAIL: LIGGGHTS exited with {rc} (np={np}, vars={variables})")
                     return 1
                 dumps.append(read_dump(os.path.join(workdir, args.compare)))
+                outputs.append(output)
             missing = [pattern for pattern in expected if not re.search(pattern, output, re.MULTILINE)]
             if missing:
                 print(output[-3000:])
@@ -188,6 +192,13 @@ def main():
                 print("0 passed, 1 failed")
                 return 1
             print(f"run np={np} vars={variables}: {output.strip().splitlines()[-1] if output.strip() else ''}")
+        for pattern in args.expect_same:
+            found = [re.findall(pattern, output, re.MULTILINE) for output in outputs]
+            if not found[0] or found[0] != found[1]:
+                print(f"FAIL: the runs printed /{pattern}/ as {found[0]} and {found[1]}, the same expected")
+                print("0 passed, 1 failed")
+                return 1
+            print(f"both runs printed /{pattern}/ as {found[0]}")
         problem, stats = compare_dumps(dumps[0], dumps[1], args.tolerance)
         if args.expect_different:
             if problem and stats is not None:
