@@ -176,12 +176,12 @@ endforeach()
 # ... while a different bed does differ (the control that the comparison can fail)
 liggghts_test(contact_path_comparison_control contact_paths.in --compare contacts.dump --expect-different
               --var path fused --var-b path stock --var-b H 3.5e-19 --tolerance 1e-9)
-# The bead pairs' neighbour build through half the stencil (patch 0008) finds the pairs of
-# LIGGGHTS' all-pairs build (nsq): the same neighbour counts, and forces and torques equal
-# to round-off at run 0 and 100 steps on (the lists built every step: pairs found from the
-# other bead, their history read from it); on 2 and 3 ranks cut in x, the ghosts beyond
-# each face. Shown failing with the ghosts at negative offsets skipped (the counts differ on
-# 2 and 3 ranks) and with the history dropped for pairs found from a later bin.
+# The bead pairs' binned neighbour build finds the pairs of LIGGGHTS' all-pairs build (nsq):
+# the same neighbour counts, and forces and torques equal to round-off at run 0 and 100
+# steps on (the lists built every step, the contact histories carried over); on 2 and 3
+# ranks cut in x, the ghosts beyond each face. A guard for any change to the build (a
+# half-stencil build failed it when it skipped ghosts or dropped histories:
+# docs/performance.md).
 foreach(np 1 2 3)
   liggghts_test(neighbor_build_equals_all_pairs_np${np} neighbor_build.in --np ${np} --compare neighbors.dump
                 --var build bin --var-b build nsq --tolerance 1e-12
