@@ -108,6 +108,17 @@ def compare_dumps(a, b, tolerance):
     return (None if worst <= tolerance else f"largest difference {worst:.3g} > {tolerance:g}"), (worst, numbers)
 
 
+def same_matches(pattern, output_a, output_b):
+    """(problem or None, the matches): both outputs must print the same non-empty list of
+    the first group of pattern (--expect-same)."""
+    found = [re.findall(pattern, output, re.MULTILINE) for output in (output_a, output_b)]
+    if not found[0] and not found[1]:
+        return f"neither run printed /{pattern}/", found[0]
+    if found[0] != found[1]:
+        return f"the runs printed /{pattern}/ as {found[0]} and {found[1]}, the same expected", found[0]
+    return None, found[0]
+
+
 def run_liggghts(binary, infile, np, variables, workdir, timeout):
     cmd = mpi_prefix(np) + [binary, "-in", os.path.basename(infile), "-log", "log.liggghts"]
     for name, value in variables:
@@ -193,12 +204,12 @@ def main():
                 return 1
             print(f"run np={np} vars={variables}: {output.strip().splitlines()[-1] if output.strip() else ''}")
         for pattern in args.expect_same:
-            found = [re.findall(pattern, output, re.MULTILINE) for output in outputs]
-            if not found[0] or found[0] != found[1]:
-                print(f"FAIL: the runs printed /{pattern}/ as {found[0]} and {found[1]}, the same expected")
+            problem, found = same_matches(pattern, outputs[0], outputs[1])
+            if problem:
+                print(f"FAIL: {problem}")
                 print("0 passed, 1 failed")
                 return 1
-            print(f"both runs printed /{pattern}/ as {found[0]}")
+            print(f"both runs printed /{pattern}/ as {found}")
         problem, stats = compare_dumps(dumps[0], dumps[1], args.tolerance)
         if args.expect_different:
             if problem and stats is not None:

@@ -1,9 +1,10 @@
 """check.py's comparison of two runs' dumps (the contact-path, np 2 and H = 0 tests): a NaN or
-an inf in either run fails it, also where the rest agree to the bit."""
+an inf in either run fails it, also where the rest agree to the bit; and of what both runs
+print (--expect-same, the neighbour-build tests' counts)."""
 import math
 import unittest
 
-from check import compare_dumps
+from check import compare_dumps, same_matches
 
 NAN, INF = float("nan"), float("inf")
 
@@ -40,3 +41,25 @@ class CompareDumps(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+COUNTS = r"Total # of neighbors = (\d+)"
+
+
+class SameMatches(unittest.TestCase):
+    def test_the_same_counts_agree(self):
+        out = "Total # of neighbors = 1152\nTotal # of neighbors = 1160\n"
+        self.assertEqual(same_matches(COUNTS, out, out), (None, ["1152", "1160"]))
+
+    def test_a_count_that_differs_fails(self):
+        problem, _ = same_matches(COUNTS, "Total # of neighbors = 1267\n", "Total # of neighbors = 1337\n")
+        self.assertIn("the same expected", problem)
+
+    def test_one_count_missing_fails(self):
+        problem, _ = same_matches(COUNTS, "Total # of neighbors = 1152\n",
+                                  "Total # of neighbors = 1152\nTotal # of neighbors = 1160\n")
+        self.assertIn("the same expected", problem)
+
+    def test_nothing_printed_fails(self):
+        problem, _ = same_matches(COUNTS, "Loop time of 1 s\n", "Loop time of 1 s\n")
+        self.assertIn("neither run printed", problem)
