@@ -369,6 +369,11 @@ set_tests_properties(case.dpmfoam_converts_and_compares PROPERTIES FIXTURES_REQU
 add_test(NAME case.serial_start_retried
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/serialStartRetried ${CMAKE_CURRENT_BINARY_DIR}/cases/serialStartRetried)
 set_tests_properties(case.serial_start_retried PROPERTIES TIMEOUT 30)
+# etc/slurm/jobSolverSignal.sh: the job's stop reaches its cfdDemFoam whatever the size of
+# the environment and wherever the job's token lies in it, and no other job's
+add_test(NAME case.job_stop_finds_its_solver
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/jobSolverSignal ${CMAKE_CURRENT_BINARY_DIR}/cases/jobSolverSignal)
+set_tests_properties(case.job_stop_finds_its_solver PROPERTIES TIMEOUT 60)
 # -Hwall and -Hslot: a bad value stops Allrun (both cases) and Allstudy with exit 2 before
 # anything runs; good values resolve (J, the paper's names, multiples of H)
 add_test(NAME case.wall_hamaker_options
