@@ -7,7 +7,7 @@ signal_job_solver() {  # (pgrep: one process for the node's list, not one per pr
     for pid in $(pgrep -x cfdDemFoam); do
         # grep without -q reads to the end: with -q it exits at the token, and under
         # pipefail the SIGPIPE of tr, still writing the environment after it (a cluster's
-        # modules make 100 kB), would fail the test and lose the stop
+        # modules make 100 kB), would fail the pipeline and lose the stop
         tr '\0' '\n' < "/proc/$pid/environ" 2> /dev/null | grep -xF "CFDDEM_JOB_TOKEN=$1" > /dev/null \
             && kill -USR1 "$pid" 2> /dev/null
     done
