@@ -379,6 +379,11 @@ set_tests_properties(case.job_stop_finds_its_solver PROPERTIES TIMEOUT 60)
 add_test(NAME case.wall_hamaker_options
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/wallOptions ${CMAKE_CURRENT_BINARY_DIR}/cases/wallOptions)
 set_tests_properties(case.wall_hamaker_options PROPERTIES TIMEOUT 120)
+# runs side by side on one -restartDir (two Allstudy streams on one study) settle its bed
+# once: one settles, the other waits for it (Allrun's lock) and runs on it
+add_test(NAME case.shared_settled_bed_settled_once
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/sharedSettledBed ${CMAKE_CURRENT_BINARY_DIR}/cases/sharedSettledBed)
+set_tests_properties(case.shared_settled_bed_settled_once PROPERTIES TIMEOUT 300 PROCESSORS 2 COST 40)
 # a case test that runs on the ci run's settled bed (the ciRun fixture: case.bubblingBed_ci_end_to_end)
 #   ci_case_test(<name> <script in tests/cases> <cost>): case.<name>, in build/tests/cases/<script>
 function(ci_case_test name script cost)
