@@ -14,7 +14,7 @@ import numpy as np
 
 from . import bubbles as bubble_analysis
 from .bed_surface import bed_surface, mark_bands, probe_in_bed
-from .frequency import dominant_frequency
+from .frequency import dominant_frequency, estimator_check
 from .run import add_run_options, load_run
 from .solid_velocity import DEFAULT_WINDOW, analyse_solid_velocity
 from .trends import trend_series
@@ -61,6 +61,8 @@ UNITS = {
     "pressure_drop.dominant_frequency": "Hz",
     "pressure_drop.sampling_frequency": "Hz", "pressure_drop.duration": "s",
     "pressure_drop.frequency": "Hz", "pressure_drop.power": "Pa^2/Hz",
+    "pressure_drop.estimator_check": "Hz: A6 with Welch segments of the record, a half and a third "
+                                     "of it (segment, s), and on each half of the record",
     "weight_budget": "- (of the beads' weight; null: the run wrote no wall forces): "
                      "pressure_drop_over_weight = 1 - walls_carry_total + momentum_rate_over_weight"
                      " + gas_weight_over_weight + balance_residual",
@@ -86,6 +88,7 @@ class Analysis:
     rise_bands: list
     events: dict
     spectrum: object
+    spectrum_check: dict
     pressure_mean: float
     budget: dict
     surface: dict
@@ -136,7 +139,7 @@ class Analysis:
                                          "bands": mark_bands(self.rise_bands, self.surface)},
                 "bubble_events": self.events,
                 "pressure_drop": dict(mean=self.pressure_mean, over_weight=self.pressure_over_weight(),
-                                      **self.spectrum.summary()),
+                                      **self.spectrum.summary(), estimator_check=self.spectrum_check),
                 "weight_budget": self.budget,
                 "trend_series": self.series,
                 "units": UNITS}
@@ -157,11 +160,12 @@ def analyse_run(run, window=DEFAULT_WINDOW, start_time=0.0,
     frames = bubble_analysis.detect_frames(run, start_time)
     tables = bubble_analysis.track(frames, max_match_distance)
     spectrum = dominant_frequency(run.series_time[in_series], run.pressure_drop[in_series])
+    spectrum_check = estimator_check(run.series_time[in_series], run.pressure_drop[in_series])
     pressure_mean = float(np.mean(run.pressure_drop[in_series])) if np.any(in_series) else None
     return Analysis(run, float(start_time), pdf, velocity, frames, tables,
                     bubble_analysis.diameter_statistics(tables, run.band_scale),
                     bubble_analysis.rise_statistics(tables, run.band_scale),
-                    bubble_analysis.event_statistics(tables), spectrum, pressure_mean,
+                    bubble_analysis.event_statistics(tables), spectrum, spectrum_check, pressure_mean,
                     weight_budget(run, start_time), surface, trend_series(run, start_time))
 
 
@@ -226,7 +230,13 @@ def human_summary(summary):
     ev = summary["bubble_events"]
     lines.append(f"A5 coalescences {ev['coalescences']}, break-ups {ev['breakups']} in "
                  f"{fmt(ev['tracked_time'])} s, ratio {fmt(ev['frequency_ratio'])}")
-    lines.append(f"A6 pressure-drop dominant frequency {fmt(summary['pressure_drop']['dominant_frequency'])} Hz")
+    pressure = summary["pressure_drop"]
+    lines.append(f"A6 pressure-drop dominant frequency {fmt(pressure['dominant_frequency'])} Hz")
+    check = pressure.get("estimator_check") or {}
+    if check.get("segments"):
+        lines.append("A6 by estimator: Welch segments of "
+                     + ", ".join(f"{s['segment']:.3g} s {fmt(s['dominant_frequency'], '.3g')} Hz" for s in check["segments"])
+                     + "; the record's halves " + " and ".join(fmt(f, ".3g") for f in check["halves"]) + " Hz")
     budget = summary.get("weight_budget")
     if budget:
         lines.append(f"weight budget {format_budget(budget)}")

@@ -82,3 +82,23 @@ def dominant_frequency(time, values, min_frequency=DEFAULT_MIN_FREQUENCY, segmen
             if denominator < 0:
                 dominant += 0.5 * (a - c) / denominator * (frequency[1] - frequency[0])
     return PressureSpectrum(frequency, power, dominant, float(fs), float(time[-1] - time[0]))
+
+
+def estimator_check(time, values, min_frequency=DEFAULT_MIN_FREQUENCY):
+    """How far A6 depends on its estimator, on a record of T s: the dominant frequency with
+    Welch segments of T, T/2 and T/3, and on each half of the record (segments of T/2). A
+    bed's own rate holds across them; a peak that moves says the record is too short for it,
+    or that the bed changed its rate between the halves."""
+    time = np.asarray(time, float)
+    values = np.asarray(values, float)
+    if len(time) < 32:
+        return {"segments": [], "halves": []}
+    record = float(time[-1] - time[0])
+    segments = [{"segment": record / parts,
+                 "dominant_frequency": dominant_frequency(time, values, min_frequency,
+                                                          record / parts).dominant_frequency}
+                for parts in (1, 2, 3)]
+    middle = 0.5 * (time[0] + time[-1])
+    halves = [dominant_frequency(time[half], values[half], min_frequency, 0.5 * record).dominant_frequency
+              for half in (time < middle, time >= middle)]
+    return {"segments": segments, "halves": halves}

@@ -36,6 +36,7 @@ class AnalyseCli(unittest.TestCase):
     def test_exit_status_and_human_summary(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
         self.assertIn("A6 pressure-drop dominant frequency 7.", self.result.stdout)
+        self.assertIn("A6 by estimator: Welch segments of ", self.result.stdout)
 
     def test_json_has_every_analysis(self):
         s = self.summary()
@@ -52,7 +53,11 @@ class AnalyseCli(unittest.TestCase):
         self.assertLess(abs(s["bubble_rise_velocity"]["bands"][0]["mean"] - 0.48), 0.01)
         self.assertEqual(s["bubble_events"]["coalescences"], 0)
         self.assertLess(abs(s["pressure_drop"]["dominant_frequency"] - 7.6), 0.1)
-        for key in ("pressure_drop.dominant_frequency", "bubble_diameter.bands[].mean/std/ci95",
+        check = s["pressure_drop"]["estimator_check"]
+        self.assertEqual(len(check["segments"]), 3)
+        self.assertEqual(len(check["halves"]), 2)
+        self.assertLess(abs(check["segments"][0]["dominant_frequency"] - 7.6), 0.1)
+        for key in ("pressure_drop.dominant_frequency", "pressure_drop.estimator_check", "bubble_diameter.bands[].mean/std/ci95",
                     "solid_velocity.mean_particle_speed", "bubble_events.frequency_ratio"):
             self.assertIn(key, s["units"])
 

@@ -4,7 +4,7 @@ import unittest
 import numpy as np
 
 import synthetic  # noqa: F401
-from cfddem.frequency import dominant_frequency
+from cfddem.frequency import dominant_frequency, estimator_check
 
 
 def signal(frequency, duration=20.0, dt=5e-4, noise=20.0, seed=3):
@@ -66,6 +66,34 @@ class DominantFrequency(unittest.TestCase):
 
     def test_too_short_a_series_has_no_frequency(self):
         self.assertIsNone(dominant_frequency(np.arange(5.0), np.ones(5)).dominant_frequency)
+
+
+class EstimatorCheck(unittest.TestCase):
+    # the H studies' records are 0.9 s (0.6-1.5 s); their A6 is quoted with the estimates of
+    # shorter Welch segments and of each half to show which peaks are the bed's own
+    def setUp(self):
+        self.t = np.arange(0.6, 1.5, 5e-5)
+        self.noise = np.random.default_rng(3).normal(0.0, 10.0, self.t.size)
+
+    def test_a_steady_rate_holds_for_every_segment_and_half(self):
+        p = 800.0 + 50.0 * np.sin(2 * np.pi * 5.0 * self.t + 0.3) + self.noise
+        check = estimator_check(self.t, p)
+        segments = [s["segment"] for s in check["segments"]]
+        np.testing.assert_allclose(segments, [0.9, 0.45, 0.3], rtol=1e-3)
+        for found in [s["dominant_frequency"] for s in check["segments"]] + check["halves"]:
+            self.assertLess(abs(found - 5.0), 0.2)
+
+    def test_a_rate_that_changes_shows_in_the_halves(self):
+        # 4 Hz over the first half, 7 Hz over the second: the whole record's peak lies between
+        # them, each half's on its own rate (to a fifth of the half's 2.2 Hz resolution)
+        p = 800.0 + 50.0 * np.where(self.t < 1.05, np.sin(2 * np.pi * 4.0 * self.t),
+                                    np.sin(2 * np.pi * 7.0 * self.t)) + self.noise
+        first, second = estimator_check(self.t, p)["halves"]
+        self.assertLess(abs(first - 4.0), 0.45)
+        self.assertLess(abs(second - 7.0), 0.45)
+
+    def test_too_short_a_series_is_not_checked(self):
+        self.assertEqual(estimator_check(np.arange(10.0), np.ones(10)), {"segments": [], "halves": []})
 
 
 if __name__ == "__main__":
