@@ -1,0 +1,116 @@
+"""The spread of the validations' checks over a round-off ensemble (tests/validation/spread).
+Each argument is <run>:<member>:<log>, the log of one member's run with its VALIDATION lines.
+
+Without --guard it prints a Markdown table, a row per check: the members, the measured
+figure's mean, standard deviation and range, the worst error against the tolerance, the
+margin (tolerance / worst error: the issue asks for at least 2) and the verdicts.
+
+With --guard (two members of one run): exits 1 if any check has another verdict in the
+second, or its figures lie more than half the tolerance apart, in the tolerance's units:
+|m_0 - m_1| / |reference| (|e_0 - e_1| where the reference is 0, or the check is a one-sided
+threshold, tolerance 0).
+    spreadTable.py [--step <m>] [--guard] <run>:<member>:<log>...
+"""
+import argparse
+import math
+import re
+import sys
+
+LINE = re.compile(r"^VALIDATION (\S+) measured=(\S+) reference=(\S+) rel_error=(\S+) "
+                  r"tolerance=(\S+) (PASS|FAIL)$")
+
+
+def read_checks(path):
+    """{check name: (measured, reference, rel_error, tolerance, passed)} of a log; {} where the
+    log is missing (a member that did not run)."""
+    checks = {}
+    try:
+        with open(path) as f:
+            for line in f:
+                m = LINE.match(line.strip())
+                if m:
+                    measured, reference, error, tolerance = (float(m.group(i)) for i in range(2, 6))
+                    checks[m.group(1)] = (measured, reference, error, tolerance, m.group(6) == "PASS")
+    except FileNotFoundError:
+        pass
+    return checks
+
+
+def figure_distance(a, b):
+    """How far apart two members' figures of one check lie, in the units of its tolerance."""
+    measured_a, reference, error_a, tolerance, _ = a
+    measured_b, _, error_b, _, _ = b
+    if reference == 0 or tolerance == 0:
+        return abs(error_a - error_b)
+    return abs(measured_a - measured_b) / abs(reference)
+
+
+def guard(members):
+    """members: [(name, checks), (name, checks)]: the failures, one line each."""
+    (name_a, a), (name_b, b) = members
+    problems = []
+    if not a or not b:
+        problems.append(f"no VALIDATION lines in {name_a if not a else name_b}")
+    for check in sorted(set(a) | set(b)):
+        if check not in a or check not in b:
+            problems.append(f"{check}: in one member only")
+            continue
+        distance = figure_distance(a[check], b[check])
+        verdicts = ["PASS" if x[4] else "FAIL" for x in (a[check], b[check])]
+        line = (f"{check}: {a[check][0]:.6g} and {b[check][0]:.6g} (reference {a[check][1]:.6g}), "
+                f"{distance:.3g} apart against half its tolerance {a[check][3] / 2:g}; "
+                f"{verdicts[0]} and {verdicts[1]}")
+        print("guard: " + line)
+        if verdicts[0] != verdicts[1]:
+            problems.append(line + ": the verdict flips")
+        elif distance > a[check][3] / 2:
+            problems.append(line + ": further apart than half the tolerance")
+    return problems
+
+
+def table(runs, step):
+    rows = ["| check | members | measured: mean | SD | range | worst error | tolerance | "
+            "tolerance / worst | verdicts |", "|---|---|---|---|---|---|---|---|---|"]
+    for run, members in runs.items():
+        names = []
+        for _, checks in members:
+            names += [c for c in checks if c not in names]
+        for check in names:
+            got = [checks[check] for _, checks in members if check in checks]
+            measured = [g[0] for g in got]
+            mean = sum(measured) / len(measured)
+            sd = math.sqrt(sum((x - mean) ** 2 for x in measured) / (len(measured) - 1)) if len(got) > 1 else 0.0
+            worst = max(g[2] for g in got)
+            tolerance = got[0][3]
+            margin = (f"{tolerance / worst:.3g}" if worst > 0 else "inf") if tolerance > 0 else "threshold"
+            passed = sum(g[4] for g in got)
+            rows.append(f"| `{check}` | {len(got)} of {len(members)} | {mean:.5g} | {sd:.3g} | "
+                        f"{min(measured):.5g} to {max(measured):.5g} | {worst:.3g} | {tolerance:g} | "
+                        f"{margin} | {passed} PASS, {len(got) - passed} FAIL |")
+    print(f"Members perturbed by k x {step} m (bead 1 in x, k = 0 unperturbed).")
+    print("\n".join(rows))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--step", default="1e-12")
+    ap.add_argument("--guard", action="store_true")
+    ap.add_argument("members", nargs="+", help="<run>:<member>:<log>")
+    args = ap.parse_args()
+    runs = {}
+    for item in args.members:
+        run, member, path = item.split(":", 2)
+        runs.setdefault(run, []).append((f"{run} member {member}", read_checks(path)))
+    if args.guard:
+        if len(runs) != 1 or len(next(iter(runs.values()))) != 2:
+            sys.exit("spreadTable.py: --guard takes the two members of one run")
+        problems = guard(next(iter(runs.values())))
+        for p in problems:
+            print("guard FAIL: " + p)
+        print(f"guard: {'FAIL' if problems else 'PASS'}")
+        sys.exit(1 if problems else 0)
+    table(runs, args.step)
+
+
+if __name__ == "__main__":
+    main()
