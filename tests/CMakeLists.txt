@@ -409,3 +409,8 @@ ci_case_test(cluster_job_resubmits clusterJob 40)
 # Allrun -kn, -frictionLimit, -kReal (SPEC section 2, Contact-scale readings) reach the DEM,
 # Allrun's and the DEM's output and the HDF5 parameters; the default run records the paper's
 ci_case_test(contact_readings contactReadings 40)
+# bad input to Allrun, Allstudy, Allwallmap and etc/slurm/cfdDemJob: every refusal exits 2,
+# names the option and leaves the folder (a finished run) as it was; runs end as promised
+# (an endTime off the write interval, -endTime and -writeInterval after two resumes, -resume
+# with other physics refused)
+ci_case_test(input_matrix inputMatrix 60)

@@ -88,6 +88,17 @@ int main(int argc, char *argv[])
         progress.stopCfd();
 
         runTime.write();
+        // the last step writes whatever the write interval: a run that reaches
+        // endTime ends with its fields and its checkpoint there (a stop signal
+        // moves endTime out of reach, stopSignal.H)
+        if
+        (
+            !runTime.writeTime()
+         && runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue()
+        )
+        {
+            runTime.writeNow();
+        }
 
         if (runTime.writeTime())
         {

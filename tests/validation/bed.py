@@ -5,10 +5,14 @@ inletPressure/outletPressure function objects and the coupling log):
 With --serial <case>: the same physics with mpirun -np N as in serial (the pressure drop
 step by step while the bed is packed, and V3's mean within V3's tolerance).
     bed.py <case> [--from <t>] [--serial <case>] [--tag <name>] [--no-v3] [--aligned]
-           [--check <name> --tolerance <rel>]
+           [--check <name> --tolerance <rel>] [--budget <rel>]
 --aligned: every particle centre in its own rank's cells (Allrun -decompose auto, x, PxxPz).
 --check/--tolerance name the pressure-drop check and set its tolerance (default V3, 5 %):
 V8 uses them for cohesive beds, which must not hang on their walls.
+--budget: the beads' weight budget over the window (cfddem.weight_budget: dp A = W - what the
+walls carry + the rate of the beads' vertical momentum + the gas's weight) must close within
+this share of W (V3_weight_budget_closes): a quantity round-off does not flip, where the mean
+pressure drop of a heaving bed over 0.2 s does (docs/validation.md, "Round-off spread").
 """
 import argparse
 import math
@@ -56,6 +60,23 @@ def mean_pressure_drop(case, t_from):
     return sum(drops) / len(drops), reference
 
 
+def weight_budget_closes(case, t_from, tolerance, tag):
+    """V3_weight_budget_closes: the budget's residual over t >= t_from, with the budget and the
+    mean pressure drop printed."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "postprocessing"))
+    from cfddem.run import load_run
+    from cfddem.weight_budget import format_budget, weight_budget
+    budget = weight_budget(load_run(case), t_from)
+    if budget is None:
+        validation.fail(f"{case}: no wall forces (postProcessing/demWallForces) for the weight budget")
+    drop, reference = mean_pressure_drop(case, t_from)
+    print(f"# V3{tag}: mean pressure drop {drop:.2f} Pa, {drop / reference:.4f} of the beads' and gas's "
+          f"weight per area; weight budget {format_budget(budget, digits=4)}")
+    validation.report(f"V3_weight_budget_closes{tag}", budget["pressure_drop_over_weight"],
+                      budget["pressure_drop_over_weight"] - budget["balance_residual"], tolerance,
+                      rel_error=abs(budget["balance_residual"]))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
@@ -68,6 +89,8 @@ def main():
                     help="end (s) of the step-by-step comparison with --serial (default 12 steps)")
     ap.add_argument("--check", default="V3_pressure_drop", help="name of the pressure-drop check")
     ap.add_argument("--tolerance", type=float, default=0.05, help="of the pressure-drop check")
+    ap.add_argument("--budget", type=float, default=None,
+                    help="check that the weight budget closes within this share of the weight")
     ap.add_argument("--aligned", action="store_true",
                     help="the DEM's and the gas's decompositions cut alike: no particle centre "
                          "outside its rank's cells (log.cfdDemFoam's Balance line)")
@@ -80,6 +103,8 @@ def main():
     if not args.no_v3:
         drop, reference = mean_pressure_drop(args.case, t_from)
         validation.report(f"{args.check}{tag}", drop, reference, args.tolerance)
+    if args.budget is not None:
+        weight_budget_closes(args.case, t_from, args.budget, tag)
 
     # Momentum, recomputed from the impulses the log sums at every step
     worst = validation.largest(validation.momentum_imbalance(r) for r in log)

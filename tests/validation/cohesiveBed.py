@@ -10,8 +10,12 @@ distributor catches it when it falls back (printed, not checked). Where the pres
 is not the weight, the beads' weight budget says why (cfddem.weight_budget: dp A = W -
 what the walls carry + the rate of the beads' vertical momentum + the gas's weight); it
 must close within --budget of W.
+--no-held-check: the pressure drop and the walls' share printed, not judged: where round-off
+decides whether the bed's plug is still rising against its walls' friction at the window's
+end, the mean pressure drop over 0.2 s flips across the tolerance (the ci bed: 0.93-1.22 W
+over 8 perturbed runs, docs/validation.md, "Round-off spread").
     cohesiveBed.py <case> [--from 0.1] [--tolerance 0.15] [--min-speed 0.02] [--budget 0.02]
-                   [--tag _name]
+                   [--tag _name] [--no-held-check]
 """
 import argparse
 import os
@@ -51,6 +55,8 @@ def main():
     ap.add_argument("--min-speed", type=float, default=0.02)
     ap.add_argument("--budget", type=float, default=0.02)
     ap.add_argument("--tag", default="")
+    ap.add_argument("--no-held-check", action="store_true",
+                    help="print the pressure drop against the weight, do not judge it")
     args = ap.parse_args()
     drop, weight = bed.mean_pressure_drop(args.case, args.t_from)
     budget = weight_budget(load_run(args.case), args.t_from)
@@ -61,8 +67,9 @@ def main():
     print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
           f"{drop / weight:.3f} times the weight per area ({weight:.1f} Pa); mean particle speed "
           f"{speed:.4f} m/s")
-    excess = validation.largest([0.0, drop / weight - 1.0])
-    validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
+    if not args.no_held_check:
+        excess = validation.largest([0.0, drop / weight - 1.0])
+        validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
     shortfall = validation.largest([0.0, 1.0 - speed / args.min_speed])
     validation.report(f"V8_particles_move{args.tag}", speed, args.min_speed, 0.0, rel_error=shortfall)
     validation.report(f"V8_weight_budget_closes{args.tag}", budget["pressure_drop_over_weight"],

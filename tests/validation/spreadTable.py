@@ -5,7 +5,8 @@ Without --guard it prints a Markdown table, a row per check: the members, the me
 figure's mean, standard deviation and range, the worst error against the tolerance, the
 margin (tolerance / worst error: the issue asks for at least 2) and the verdicts.
 
-With --guard (two members of one run): exits 1 if any check has another verdict in the
+With --guard (two members of one run): prints VALIDATION roundoff_guard_<run>, the worst
+distance over half the tolerance, and exits 1 if any check has another verdict in the
 second, or its figures lie more than half the tolerance apart, in the tolerance's units:
 |m_0 - m_1| / |reference| (|e_0 - e_1| where the reference is 0, or the check is a one-sided
 threshold, tolerance 0).
@@ -46,9 +47,10 @@ def figure_distance(a, b):
 
 
 def guard(members):
-    """members: [(name, checks), (name, checks)]: the failures, one line each."""
+    """members: [(name, checks), (name, checks)]: the failures, one line each, and the worst
+    distance in units of half the tolerance (infinite where a verdict flips)."""
     (name_a, a), (name_b, b) = members
-    problems = []
+    problems, worst = [], 0.0
     if not a or not b:
         problems.append(f"no VALIDATION lines in {name_a if not a else name_b}")
     for check in sorted(set(a) | set(b)):
@@ -61,11 +63,16 @@ def guard(members):
                 f"{distance:.3g} apart against half its tolerance {a[check][3] / 2:g}; "
                 f"{verdicts[0]} and {verdicts[1]}")
         print("guard: " + line)
+        half = a[check][3] / 2
+        worst = max(worst, distance / half if half > 0 else (math.inf if distance > 0 else 0.0))
         if verdicts[0] != verdicts[1]:
+            worst = math.inf
             problems.append(line + ": the verdict flips")
-        elif distance > a[check][3] / 2:
+        elif distance > half:
             problems.append(line + ": further apart than half the tolerance")
-    return problems
+    if not a or not b or any("one member only" in p for p in problems):
+        worst = math.inf
+    return problems, worst
 
 
 def table(runs, step):
@@ -104,10 +111,13 @@ def main():
     if args.guard:
         if len(runs) != 1 or len(next(iter(runs.values()))) != 2:
             sys.exit("spreadTable.py: --guard takes the two members of one run")
-        problems = guard(next(iter(runs.values())))
+        run, members = next(iter(runs.items()))
+        problems, worst = guard(members)
         for p in problems:
             print("guard FAIL: " + p)
-        print(f"guard: {'FAIL' if problems else 'PASS'}")
+        # one VALIDATION line: the worst distance over half the tolerance, at most 1
+        print(f"VALIDATION roundoff_guard_{run} measured={worst:.3g} reference=0 rel_error={worst:.3g} "
+              f"tolerance=1 {'FAIL' if problems else 'PASS'}")
         sys.exit(1 if problems else 0)
     table(runs, args.step)
 
