@@ -37,10 +37,13 @@ python_unittest(validation.function_object_tables_over_restarts validation test_
 python_unittest(validation.settling_reference_stokes_limit validation test_validation.SettlingReference)
 # ... and a NaN among a check's values fails it (max() would drop it)
 python_unittest(validation.nan_fails_a_check validation test_validation.NotANumberFails)
+# The round-off guard's comparison of two members (spreadTable.py --guard)
+python_unittest(validation.roundoff_guard_compares_members validation test_validation.RoundoffGuard)
 # The LIGGGHTS tests' comparison of two runs' dumps: a NaN or inf fails it
 python_unittest(liggghts.dump_comparison_fails_on_nan liggghts test_check)
 set_tests_properties(validation.function_object_tables_over_restarts validation.settling_reference_stokes_limit
-                     validation.nan_fails_a_check liggghts.dump_comparison_fails_on_nan
+                     validation.nan_fails_a_check validation.roundoff_guard_compares_members
+                     liggghts.dump_comparison_fails_on_nan
                      PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # The validations' scheduler (sideBySide.sh): runs side by side within the cores, each
 # group's output printed whole, failures summed, SIGTERM stopping them all

@@ -11,9 +11,12 @@ second, or its figures lie more than half the tolerance apart, in the tolerance'
 |m_0 - m_1| / |reference| (|e_0 - e_1| where the reference is 0, or the check is a one-sided
 threshold, tolerance 0).
     spreadTable.py [--step <m>] [--guard] <run>:<member>:<log>...
+    spreadTable.py --logs <folder>      every <run>_m<k>.log of a folder (docs/data/roundoff)
 """
 import argparse
+import glob
 import math
+import os
 import re
 import sys
 
@@ -102,10 +105,21 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--step", default="1e-12")
     ap.add_argument("--guard", action="store_true")
-    ap.add_argument("members", nargs="+", help="<run>:<member>:<log>")
+    ap.add_argument("--logs", help="a folder of <run>_m<k>.log files")
+    ap.add_argument("members", nargs="*", help="<run>:<member>:<log>")
     args = ap.parse_args()
+    items = list(args.members)
+    if args.logs:
+        found = []
+        for path in glob.glob(os.path.join(args.logs, "*_m*.log")):
+            m = re.match(r"(.+)_m(\d+)\.log$", os.path.basename(path))
+            if m:
+                found.append((m.group(1), int(m.group(2)), path))
+        items += [f"{run}:{k}:{path}" for run, k, path in sorted(found)]
+    if not items:
+        sys.exit("spreadTable.py: no member logs given")
     runs = {}
-    for item in args.members:
+    for item in items:
         run, member, path = item.split(":", 2)
         runs.setdefault(run, []).append((f"{run} member {member}", read_checks(path)))
     if args.guard:

@@ -108,5 +108,48 @@ class NotANumberFails(unittest.TestCase):
                                            rel_error=validation.largest([0.0, float("nan")])))
 
 
+class RoundoffGuard(unittest.TestCase):
+    """spreadTable.py's guard (tests/validation/spread -guard, V3_guard): two members of a run,
+    each check's figures compared in units of half its tolerance: within passes, beyond or a
+    flipped verdict fails; a check in one member only fails too."""
+    import spreadTable as table
+
+    def member(self, folder, name, lines):
+        path = os.path.join(folder, name)
+        with open(path, "w") as f:
+            for check, measured, reference, tolerance in lines:
+                error = abs(measured - reference) / abs(reference)
+                f.write(f"VALIDATION {check} measured={measured:.6g} reference={reference:.6g} "
+                        f"rel_error={error:.3g} tolerance={tolerance:g} {'PASS' if error <= tolerance else 'FAIL'}\n")
+        return ("member", self.table.read_checks(path))
+
+    def guard(self, a, b):
+        with tempfile.TemporaryDirectory() as folder:
+            return self.table.guard([self.member(folder, "a.log", a), self.member(folder, "b.log", b)])
+
+    def test_figures_within_half_the_tolerance_pass(self):
+        # 93.0 and 94.0 against 93.76: 1.07 % apart, half the 5 % is 2.5 %
+        problems, worst = self.guard([("V3_pressure_drop", 93.0, 93.76, 0.05)],
+                                     [("V3_pressure_drop", 94.0, 93.76, 0.05)])
+        self.assertEqual(problems, [])
+        self.assertAlmostEqual(worst, (1.0 / 93.76) / 0.025, places=3)
+
+    def test_figures_further_apart_fail(self):
+        # today's V3_pressure_drop_centre, members 0 and 3: 89.62 and 92.38 Pa, 2.9 % apart
+        problems, worst = self.guard([("V3_pressure_drop_centre", 89.62, 93.76, 0.05)],
+                                     [("V3_pressure_drop_centre", 92.38, 93.76, 0.05)])
+        self.assertEqual(len(problems), 1)
+        self.assertGreater(worst, 1.0)
+
+    def test_a_flipped_verdict_fails(self):
+        problems, worst = self.guard([("V8_not_held", 87.2, 93.76, 0.15)], [("V8_not_held", 110.4, 93.76, 0.15)])
+        self.assertTrue(any("flips" in p for p in problems))
+        self.assertEqual(worst, math.inf)
+
+    def test_a_check_in_one_member_only_fails(self):
+        problems, _ = self.guard([("V3_a", 1.0, 1.0, 0.05), ("V3_b", 1.0, 1.0, 0.05)], [("V3_a", 1.0, 1.0, 0.05)])
+        self.assertTrue(any("one member only" in p for p in problems))
+
+
 if __name__ == "__main__":
     unittest.main()
