@@ -25,10 +25,13 @@ endfunction()
 # every option of Allrun, Allstudy and Allwallmap -help is in docs/user-guide.md's tables
 # and every option there is accepted by its script
 python_unittest(docs.links_exist docs test_docs.Links)
+# docs/validation.md's round-off table regenerates from docs/data/roundoff unchanged
+python_unittest(docs.roundoff_table_from_its_logs docs test_docs.RoundoffTable)
 python_unittest(docs.options_in_usage_and_guide docs test_docs.Options)
 # docs/mainJobFigures writes the main job's figures into README's block from its output
 python_unittest(docs.main_job_figures_from_the_job docs test_main_job_figures)
-set_tests_properties(docs.links_exist docs.options_in_usage_and_guide docs.main_job_figures_from_the_job PROPERTIES
+set_tests_properties(docs.links_exist docs.options_in_usage_and_guide docs.main_job_figures_from_the_job
+                     docs.roundoff_table_from_its_logs PROPERTIES
                      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/../postprocessing;PYTHONDONTWRITEBYTECODE=1")
 
 # The validations' readers of the solver's function-object tables, over a resumed run's folders

@@ -163,5 +163,18 @@ class Options(unittest.TestCase):
         self.assertEqual(out.returncode, 2)
 
 
+class RoundoffTable(unittest.TestCase):
+    """docs/validation.md's round-off table is what spreadTable.py makes of docs/data/roundoff."""
+    def test_block_is_regenerated_unchanged(self):
+        out = subprocess.run(["/usr/bin/python3", os.path.join(TOP, "tests", "validation", "spreadTable.py"),
+                              "--logs", os.path.join(TOP, "docs", "data", "roundoff")],
+                             capture_output=True, text=True, timeout=60, check=True)
+        with open(os.path.join(TOP, "docs", "validation.md"), encoding="utf-8") as f:
+            text = f.read()
+        m = re.search(r"<!-- roundoff-table: begin[^\n]*-->\n(.*?)\n<!-- roundoff-table: end -->", text, re.DOTALL)
+        self.assertIsNotNone(m, "docs/validation.md has no roundoff-table block")
+        self.assertEqual(m.group(1).strip(), out.stdout.split("\n", 1)[1].strip())
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -8,8 +8,9 @@ margin (tolerance / worst error: the issue asks for at least 2) and the verdicts
 With --guard (two members of one run): prints VALIDATION roundoff_guard_<run>, the worst
 distance over half the tolerance, and exits 1 if any check has another verdict in the
 second, or its figures lie more than half the tolerance apart, in the tolerance's units:
-|m_0 - m_1| / |reference| (|e_0 - e_1| where the reference is 0, or the check is a one-sided
-threshold, tolerance 0).
+|m_0 - m_1| / |reference| against a reference both share, |e_0 - e_1| where each run makes
+its own (the weight budget's), where it is 0, or where the check is a one-sided threshold
+(tolerance 0).
     spreadTable.py [--step <m>] [--guard] <run>:<member>:<log>...
     spreadTable.py --logs <folder>      every <run>_m<k>.log of a folder (docs/data/roundoff)
 """
@@ -41,10 +42,12 @@ def read_checks(path):
 
 
 def figure_distance(a, b):
-    """How far apart two members' figures of one check lie, in the units of its tolerance."""
+    """How far apart two members' figures of one check lie, in the units of its tolerance: the
+    measured values against a reference both share (a bed's weight), else the errors (a
+    reference each run makes of itself: the weight budget's residual)."""
     measured_a, reference, error_a, tolerance, _ = a
-    measured_b, _, error_b, _, _ = b
-    if reference == 0 or tolerance == 0:
+    measured_b, reference_b, error_b, _, _ = b
+    if reference == 0 or tolerance == 0 or not math.isclose(reference, reference_b, rel_tol=1e-6):
         return abs(error_a - error_b)
     return abs(measured_a - measured_b) / abs(reference)
 

@@ -141,6 +141,14 @@ class RoundoffGuard(unittest.TestCase):
         self.assertEqual(len(problems), 1)
         self.assertGreater(worst, 1.0)
 
+    def test_a_reference_of_each_run_compares_the_errors(self):
+        # the weight budget: each run's reference is its own (walls, momentum rate); the
+        # residuals 0.16 % and 0.11 % are 0.05 % apart, the pressure drops 0.9 %
+        problems, worst = self.guard([("V3_weight_budget_closes_centre", 0.969719, 0.968115, 0.02)],
+                                     [("V3_weight_budget_closes_centre", 0.97847, 0.977413, 0.02)])
+        self.assertEqual(problems, [])
+        self.assertLess(worst, 0.1)
+
     def test_a_flipped_verdict_fails(self):
         problems, worst = self.guard([("V8_not_held", 87.2, 93.76, 0.15)], [("V8_not_held", 110.4, 93.76, 0.15)])
         self.assertTrue(any("flips" in p for p in problems))
