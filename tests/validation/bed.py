@@ -21,7 +21,10 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "postprocessing"))
 import validation  # noqa: E402
+from cfddem.run import load_run  # noqa: E402
+from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
 
 G = 9.81
 
@@ -60,21 +63,30 @@ def mean_pressure_drop(case, t_from):
     return sum(drops) / len(drops), reference
 
 
-def weight_budget_closes(case, t_from, tolerance, tag):
-    """V3_weight_budget_closes: the budget's residual over t >= t_from, with the budget and the
-    mean pressure drop printed."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "postprocessing"))
-    from cfddem.run import load_run
-    from cfddem.weight_budget import format_budget, weight_budget
+def run_weight_budget(case, t_from):
+    """The beads' weight budget of a run over t >= t_from (cfddem.weight_budget); a failure
+    where the run has no wall forces."""
     budget = weight_budget(load_run(case), t_from)
     if budget is None:
         validation.fail(f"{case}: no wall forces (postProcessing/demWallForces) for the weight budget")
+    return budget
+
+
+def report_budget_closes(name, budget, tolerance):
+    """The check that the budget's residual is within tolerance of the weight (V3's, V8's)."""
+    validation.report(name, budget["pressure_drop_over_weight"],
+                      budget["pressure_drop_over_weight"] - budget["balance_residual"], tolerance,
+                      rel_error=abs(budget["balance_residual"]))
+
+
+def weight_budget_closes(case, t_from, tolerance, tag):
+    """V3_weight_budget_closes: the budget's residual over t >= t_from, with the budget and the
+    mean pressure drop printed."""
+    budget = run_weight_budget(case, t_from)
     drop, reference = mean_pressure_drop(case, t_from)
     print(f"# V3{tag}: mean pressure drop {drop:.2f} Pa, {drop / reference:.4f} of the beads' and gas's "
           f"weight per area; weight budget {format_budget(budget, digits=4)}")
-    validation.report(f"V3_weight_budget_closes{tag}", budget["pressure_drop_over_weight"],
-                      budget["pressure_drop_over_weight"] - budget["balance_residual"], tolerance,
-                      rel_error=abs(budget["balance_residual"]))
+    report_budget_closes(f"V3_weight_budget_closes{tag}", budget, tolerance)
 
 
 def main():

@@ -125,8 +125,8 @@ v3_v7() {
     # parallel runs with the serial one
     v3_serial || { failed=$((failed + 1)); return; }
     job V3_np2 v3_np2
-    job V3_modelB v3_variant modelB "^modelType B:" modelType B forceModels "()"
-    job V3_centre v3_variant centre "^Selecting voidageModel centre" voidageModel centre
+    job V3_modelB v3_modelB
+    job V3_centre v3_centre
     [[ $checks == *" V7 "* ]] && job V7_parallel v7_parallel
     [[ $checks == *" V7 "* ]] && job V7_explicit v7_explicit
     wait
@@ -163,6 +163,8 @@ v3_variant() {  # <tag> <log line> <couplingProperties key> <value>...: V3 with 
         && check "V3 $name" v3_variant_checks "$work/$name" "${name#V3_}" \
         || { echo "VALIDATION $name FAIL (the run failed, or its log has no '$selected')"; return 1; }
 }
+v3_modelB() { v3_variant modelB "^modelType B:" modelType B forceModels "()"; }
+v3_centre() { v3_variant centre "^Selecting voidageModel centre" voidageModel centre; }
 v3_variant_checks() {  # <run folder> <tag>: a V3 variant's checks over 0.2-0.4 s
     $py "$here/bed.py" "$1" --from 0.2 --tag "_$2" --no-v3 --budget 0.02
 }
@@ -174,7 +176,7 @@ v3_guard() {
     (
         settled=${settled:-$work/settled} work=$work/guard perturb=(-perturb 1e-12)
         mkdir -p "$work"
-        v3_variant centre "^Selecting voidageModel centre" voidageModel centre
+        v3_centre
     ) > "$logs/guard_perturbed.log" 2>&1
     # the unperturbed run is the V3 group's: its checks again, once it has ended
     until [ -f "$logs/V3_V7.failed" ]; do sleep 5; done

@@ -29,8 +29,7 @@ sys.path.insert(0, here)
 sys.path.insert(0, os.path.join(here, "..", "..", "postprocessing"))
 import bed  # noqa: E402
 import validation  # noqa: E402
-from cfddem.run import load_run  # noqa: E402
-from cfddem.weight_budget import format_budget, weight_budget  # noqa: E402
+from cfddem.weight_budget import format_budget  # noqa: E402
 
 
 def mean_speed(case, t_from):
@@ -59,9 +58,7 @@ def main():
                     help="print the pressure drop against the weight, do not judge it")
     args = ap.parse_args()
     drop, weight = bed.mean_pressure_drop(args.case, args.t_from)
-    budget = weight_budget(load_run(args.case), args.t_from)
-    if budget is None:
-        validation.fail(f"{args.case}: no wall forces (postProcessing/demWallForces) for the weight budget")
+    budget = bed.run_weight_budget(args.case, args.t_from)
     print(f"# V8{args.tag} weight budget {format_budget(budget, digits=4)}")
     speed = mean_speed(args.case, args.t_from)
     print(f"# V8{args.tag}: after {args.t_from} s the pressure drop is {drop:.1f} Pa = "
@@ -72,9 +69,7 @@ def main():
         validation.report(f"V8_not_held_by_walls{args.tag}", drop, weight, args.tolerance, rel_error=excess)
     shortfall = validation.largest([0.0, 1.0 - speed / args.min_speed])
     validation.report(f"V8_particles_move{args.tag}", speed, args.min_speed, 0.0, rel_error=shortfall)
-    validation.report(f"V8_weight_budget_closes{args.tag}", budget["pressure_drop_over_weight"],
-                      budget["pressure_drop_over_weight"] - budget["balance_residual"], args.budget,
-                      rel_error=abs(budget["balance_residual"]))
+    bed.report_budget_closes(f"V8_weight_budget_closes{args.tag}", budget, args.budget)
     sys.exit(validation.exit_status())
 
 
